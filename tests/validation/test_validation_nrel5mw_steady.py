@@ -3,17 +3,12 @@
 1. Prescribed rotor speed and pitch at 8, 11.4 and 18 m/s: thrust, torque and power vs CCBlade
    (wisdem, test extra) on the same blade nodes and linear polars, within 1 %.
 2. Controller operating points (baseline torque law and pitch regulation solved algebraically) vs
-   the published OpenFAST steady sweep of the *flexible* turbine (published.yaml
-   nrel5mw_land.steady_state). Our rotor is rigid; measured gaps (rigid - flexible):
-   Cp +4.1 to +6.4 % below rated since the pitching-moment sign fix (was +3.4 to +4.8 %; see
-   docs/user/aero_inflow.md, "Flexible-rotor Cp gap"), rotor speed
-   +0.5 to +2 %; above rated GenPwr = 5 MW exactly and pitch +0.1 to +1.2 deg (less pitch needed
-   by the flexible rotor), Cp -2.5 to -3.5 % (the published aerodynamic power above rated is
-   ~2-3 % above the 5.297 MW mechanical rating). The 3 % asked for in the issue therefore holds
-   for the power above rated but not for Cp below rated with a rigid rotor; the bounds below are
-   the measured gaps with a margin, and the direction of the gap is asserted.
-   Thrust: the published column includes ~95 kN of rotor weight along the tilted shaft
-   (thrust_note), removed before comparing.
+   the published OpenFAST steady sweep (published.yaml nrel5mw_land.steady_state; a flexible
+   turbine, AeroDyn with the rosco deck's UA_Mod = 3). Our rotor is rigid; the deck's UA_Mod 3
+   enters as the steady state of the B-L model (AeroDyn takes the section loads from the UA model
+   after an induction solve on the static polars; the file's C_nalpha caps the attached normal
+   force): see docs/user/aero_inflow.md. Thrust: the published column includes ~95 kN of rotor
+   weight along the tilted shaft (thrust_note), removed before comparing.
 """
 
 import math
@@ -84,24 +79,24 @@ def test_prescribed_points_vs_ccblade():
 
 
 def test_controller_operating_points_vs_published_curves():
+    """Issue 5 / 7 criteria on the algebraic operating points: rotor speed within 2 %, pitch within
+    0.5 deg, generator power and Cp within 3 % (measured: rpm <= 0.6 %, pitch <= 0.32 deg, GenPwr
+    <= 2.6 %, Cp <= 2.4 %; the rosco deck's UA_Mod 3 runs as its B-L steady state, Cp on the shaft
+    inflow as AeroDyn's RtAeroCp)."""
     from openfloat.commands.steady import steady_table
 
     pub, rows = _published()
-    winds = [5, 8, 11, 12, 15, 18, 25]
+    winds = [4, 5, 8, 11, 12, 15, 18, 25]
     out = {int(r["wind"]): r for r in steady_table(DECK, winds)}
-    for U in (5, 8, 11):                    # below rated: rigid rotor above the flexible one
+    for U in winds:
         r, p = out[U], rows[U]
-        assert r["BldPitch1"] == 0.0
-        assert 0.0 < r["RtAeroCp"] / p["cp_aero"] - 1.0 < 0.08, U
-        assert r["RotSpeed"] == pytest.approx(p["rotor_rpm"], rel=0.025), U
-        assert r["RotThrust"] == pytest.approx(p["thrust_kn"] - 95.0, rel=0.06), U
+        assert r["RotSpeed"] == pytest.approx(p["rotor_rpm"], rel=0.02), U
+        assert abs(r["BldPitch1"] - p["pitch_deg"]) < 0.5, U
+        assert r["GenPwr"] == pytest.approx(p["gen_power_kw"], rel=0.03), U
+        assert r["RtAeroCp"] == pytest.approx(p["cp_aero"], rel=0.03), U
+        assert r["RotThrust"] == pytest.approx(p["thrust_kn"] - 95.0, rel=0.04), U
     for U in (12, 15, 18, 25):              # above rated: rated power at the set-point speed
-        r, p = out[U], rows[U]
-        assert r["GenPwr"] == pytest.approx(p["gen_power_kw"], rel=1e-3), U
-        assert r["RotSpeed"] == pytest.approx(p["rotor_rpm"], rel=2e-3), U
-        assert 0.0 < r["BldPitch1"] - p["pitch_deg"] < 1.5, U
-        assert r["RtAeroCp"] == pytest.approx(p["cp_aero"], rel=0.04), U
-        assert r["RotThrust"] == pytest.approx(p["thrust_kn"] - 95.0, rel=0.06), U
+        assert out[U]["GenPwr"] == pytest.approx(rows[U]["gen_power_kw"], rel=1e-3), U
 
 
 def test_cli_json(capsys):

@@ -16,6 +16,7 @@ Public API
 - :func:`polar_from_table(table) -> Polar` (from :class:`openfloat.io.aerodyn.AirfoilTable`)
 - :func:`pack_polars(airfoils) -> PackedPolars` where ``airfoils`` is a list of lists of Polar
 - :func:`polar_eval(pp, iaf, alpha, re) -> (cl, cd, cm)` numba, also callable from Python
+- :func:`polar_eval_ua` (f_st, cl_fs) and :func:`polar_eval_bl` (B-L steady-state cl, cd), numba
 - :func:`blend_polars(p1, p2, w) -> Polar`
 """
 
@@ -29,6 +30,8 @@ import numba
 import numpy as np
 
 from openfloat.core.errors import DataFileError
+
+from .bl_steady_state import UA_BL_GONZALEZ, UA_BL_MINNEMA_PIERCE, bl_steady_coefficients
 
 __all__ = ["Polar", "PackedPolars", "UA_INDEX", "polar_from_table", "pack_polars", "polar_eval",
            "polar_eval_ua", "blend_polars", "estimate_alpha0_slope", "separation_function"]
@@ -144,7 +147,9 @@ class PackedPolars(NamedTuple):
     """Flat arrays of all tables (numba-friendly).
 
     Table t occupies [tab_off[t], tab_off[t+1]) of alpha/cl/cd/cm and of the rows of
-    sep (2, N) = (f_st, cl_fs) (see :func:`polar_eval_ua`); airfoil k owns tables
+    sep (6, N) = (f_st, cl_fs) (see :func:`polar_eval_ua`), then (cl, cd) of the steady state of
+    the B-L models UA_Mod 3 and UA_Mod 2 (rows 2-3, 4-5; :func:`polar_eval_bl`,
+    :mod:`.bl_steady_state`); airfoil k owns tables
     [af_off[k], af_off[k+1]) sorted by Re; logre[t] = log(Re_t); ua[t, :] per UA_INDEX.
     """
 
@@ -162,6 +167,7 @@ class PackedPolars(NamedTuple):
 def pack_polars(airfoils: Sequence[Sequence[Polar]]) -> PackedPolars:
     """Pack a list (one entry per airfoil) of lists of Polar tables."""
     al, cl, cd, cm, fs, cf = [], [], [], [], [], []
+    bl3_cl, bl3_cd, bl2_cl, bl2_cd = [], [], [], []
     tab_off, af_off, logre, ua = [0], [0], [], []
     for k, tabs in enumerate(airfoils):
         if isinstance(tabs, Polar):
@@ -176,6 +182,18 @@ def pack_polars(airfoils: Sequence[Sequence[Polar]]) -> PackedPolars:
             if not cla > 0.0:
                 cla = 2.0 * math.pi
             f, clfs = separation_function(p, a0, cla)
+            cna = float(p.ua.get("C_nalpha", cla))
+            cd0 = float(p.ua.get("Cd0", np.interp(a0, p.alpha, p.cd)))
+            cut = float(p.ua.get("UACutout", _UA_DEFAULTS["UACutout"]))
+            for mode, (cl_rows, cd_rows) in ((UA_BL_MINNEMA_PIERCE, (bl3_cl, bl3_cd)),
+                                             (UA_BL_GONZALEZ, (bl2_cl, bl2_cd))):
+                if no_lift:
+                    cl_bl, cd_bl = p.cl, p.cd
+                else:
+                    cl_bl, cd_bl = bl_steady_coefficients(p.alpha, p.cl, p.cd, alpha0=a0, cn_alpha=cna,
+                                                          cd0=cd0, ua_mod=mode, ua_cutout=cut)
+                cl_rows.append(cl_bl)
+                cd_rows.append(cd_bl)
             row = np.zeros(N_UA)
             row[UA_INDEX["alpha0"]] = a0
             row[UA_INDEX["cl_alpha"]] = cla
@@ -192,7 +210,8 @@ def pack_polars(airfoils: Sequence[Sequence[Polar]]) -> PackedPolars:
             ua.append(row)
         af_off.append(af_off[-1] + len(tabs))
     cat = lambda xs: np.ascontiguousarray(np.concatenate(xs), dtype=np.float64)  # noqa: E731
-    sep = np.ascontiguousarray(np.vstack([cat(fs), cat(cf)]))
+    sep = np.ascontiguousarray(np.vstack([cat(fs), cat(cf), cat(bl3_cl), cat(bl3_cd), cat(bl2_cl),
+                                          cat(bl2_cd)]))
     return PackedPolars(cat(al), cat(cl), cat(cd), cat(cm), sep,
                         np.asarray(tab_off, np.int64), np.asarray(af_off, np.int64),
                         np.asarray(logre, np.float64), np.ascontiguousarray(np.array(ua)))
@@ -276,6 +295,15 @@ def polar_eval_ua(p_alpha, p_sep, tab_off, af_off, logre, iaf, alpha, re):
     t0, t1, w = _table_weights(af_off, logre, iaf, re)
     f, c, _ = _lookup3(p_alpha, p_sep[0], p_sep[1], p_sep[1], tab_off, t0, t1, w, a)
     return f, c
+
+
+@numba.njit(cache=True)
+def polar_eval_bl(p_alpha, p_sep, tab_off, af_off, logre, iaf, alpha, re, row):
+    """(cl, cd) of the B-L steady state stored in rows ``row``, ``row + 1`` of p_sep."""
+    a = _wrap(alpha)
+    t0, t1, w = _table_weights(af_off, logre, iaf, re)
+    c, d, _ = _lookup3(p_alpha, p_sep[row], p_sep[row + 1], p_sep[row + 1], tab_off, t0, t1, w, a)
+    return c, d
 
 
 def blend_polars(p1: Polar, p2: Polar, w: float) -> Polar:

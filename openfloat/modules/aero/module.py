@@ -57,7 +57,8 @@ from openfloat.modules.aero.channels import (NODE_QUANTITY_SPECS, ROTOR_CHANNELS
 from openfloat.modules.aero.config import BEM as BEM_SCHEMA
 from openfloat.modules.aero.tower_influence import (TWR_NONE, TWR_POTENTIAL, TWR_POTENTIAL_BAK,
                                                     tower_disturbed_wind, tower_drag_loads)
-from openfloat.modules.aero.unsteady import UA_HGM, UA_NONE, UA_OYE, ua_init_all, ua_step_all
+from openfloat.modules.aero.unsteady import (UA_BL_QS, UA_HGM, UA_NONE, UA_OYE, is_stateful, ua_init_all,
+                                             ua_mode_from_file, ua_step_all)
 
 # ------------------------------------------------------------------------------ rotor set-up
 _ROSCO_FILES = {
@@ -141,9 +142,9 @@ def setup_rotor(config: dict, *, file: str | None = None, lines: dict | None = N
         return bool(file_value) if v is None else bool(v)
 
     ua_choice = config.get("unsteady", "file")
-    ua = {"none": UA_NONE, "oye": UA_OYE, "hgm": UA_HGM}.get(ua_choice)
+    ua = {"none": UA_NONE, "oye": UA_OYE, "hgm": UA_HGM, "bl_steady": UA_BL_QS}.get(ua_choice)
     if ua is None:
-        ua = ad.ua_mod if ad.ua_mod in (UA_HGM, UA_OYE) else UA_NONE
+        ua = ua_mode_from_file(ad.ua_mod)
     drag = config.get("drag_in_induction")
     opts = _bem.default_options(
         tip_loss=pick("tip_loss", ad.tip_loss), hub_loss=pick("hub_loss", ad.hub_loss),
@@ -541,7 +542,8 @@ class AeroModule(Module):
         omega = float(hub.angular_velocity[0] @ shaft)
         v_disk = w.mean[:3] - w.mean[3:]
         xd = x.xd
-        use_ua = p.ua_mode != UA_NONE and xd.ready
+        # state-free models (B-L steady state) apply from the start; the others once their states exist
+        use_ua = p.ua_mode != UA_NONE and (xd.ready or not is_stateful(p.ua_mode))
         if use_ua:
             if t - xd.t_now > 1e-9:
                 a_prev, dt_ua = xd.alpha_now, t - xd.t_now

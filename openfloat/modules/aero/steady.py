@@ -3,8 +3,9 @@
 Rigid rotor, uniform wind along +x (no shear), loads averaged over ``n_azimuth`` rotor
 positions (needed with tilt, precone or yaw, where the element inflow varies with azimuth).
 Thrust is the aerodynamic force along the shaft, torque the moment about it, power = torque
-x omega, Cp = P / (rho/2 A U^3), Ct = T / (rho/2 A U^2), A = pi R^2 with R = tip radius
-(swept radius when ``area='swept'``).
+x omega, Cp = P / (rho/2 A U^3), Ct = T / (rho/2 A U^2), TSR = omega R / U, A = pi R^2 with
+R = tip radius (swept radius when ``area='swept'``) and U the inflow along the tilted shaft
+(AeroDyn's RtVAvgxh, as the aero module's channels; ``normalise='free'``: the wind speed).
 
 Public API
 ----------
@@ -26,8 +27,9 @@ import numpy as np
 from openfloat.core.errors import DeckError
 
 from .airfoil import PackedPolars, pack_polars, polar_from_table
-from .bem import (N_NODE_OUT, N_ROTOR_OUT, PITT_PETERS, R_POWER, R_THRUST, R_TORQUE,
+from .bem import (N_NODE_OUT, N_ROTOR_OUT, OPT_UA, PITT_PETERS, R_POWER, R_THRUST, R_TORQUE,
                   bem_rotor, default_options)
+from .unsteady import UA_NONE, is_stateful
 from .rotor_geometry import RotorGeometry, rigid_rotor_nodes, shaft_axis, trapezoid_weights
 
 __all__ = ["RotorModel", "SteadyResult", "BemWorkspace", "rotor_from_aerodyn", "steady_loads"]
@@ -129,8 +131,10 @@ def rotor_from_aerodyn(ad, *, hub_radius: float, precone: float = 0.0, shaft_til
         precone=precone, shaft_tilt=shaft_tilt, overhang=overhang, shaft_height=shaft_height,
         dr=dr, tip_radius=rtip)
     if options is None:
-        from .unsteady import UA_HGM, UA_NONE, UA_OYE
-        ua = ad.ua_mod if ad.ua_mod in (UA_HGM, UA_OYE) else UA_NONE
+        from .unsteady import UA_BL_QS, UA_BL_QS_GONZALEZ
+        # steady rotor: only the state-free B-L steady-state limit changes the coefficients (the
+        # dynamic models relax to the static polar in steady inflow)
+        ua = ad.ua_mod if ad.ua_mod in (UA_BL_QS, UA_BL_QS_GONZALEZ) else 0
         options = default_options(tip_loss=ad.tip_loss, hub_loss=ad.hub_loss,
                                   tan_ind=ad.tan_ind, ai_drag=ad.ai_drag, ti_drag=ad.ti_drag,
                                   skew=ad.skew_mod == 1, ua_mode=ua,
@@ -146,8 +150,12 @@ def _flag(text: str) -> bool:
 
 def steady_loads(model: RotorModel, wind_speed: float, rpm: float, pitch_deg: float, *,
                  yaw_deg: float = 0.0, n_azimuth: int | None = None,
-                 workspace: BemWorkspace | None = None, area: str = "tip") -> SteadyResult:
-    """Steady rigid-rotor thrust/torque/power at a prescribed operating point."""
+                 workspace: BemWorkspace | None = None, area: str = "tip",
+                 normalise: str = "shaft") -> SteadyResult:
+    """Steady rigid-rotor thrust/torque/power at a prescribed operating point.
+
+    Cp, Ct, TSR use the inflow along the shaft (``normalise='shaft'``, AeroDyn's RtVAvgxh) or the
+    free wind speed (``'free'``)."""
     if wind_speed <= 0.0:
         raise DeckError("wind speed must be > 0", key="wind_speed", value=wind_speed)
     g = model.geometry
@@ -171,6 +179,11 @@ def steady_loads(model: RotorModel, wind_speed: float, rpm: float, pitch_deg: fl
     v_disk = np.array([wind_speed, 0.0, 0.0])
     rtip = g.rtip
     pp = model.polars
+    opts = model.options
+    if is_stateful(int(opts[OPT_UA])):
+        # HGM / Oye relax to the static polar in steady inflow; their states are not solved here
+        opts = opts.copy()
+        opts[OPT_UA] = UA_NONE
     T = Q = P = 0.0
     node0 = None
     for k in range(n_azimuth):
@@ -179,7 +192,7 @@ def steady_loads(model: RotorModel, wind_speed: float, rpm: float, pitch_deg: fl
                           crv, swp, tw, ws.pos, ws.frames, ws.theta, ws.vel)
         bem_rotor(ws.pos, ws.frames, ws.theta, ws.chord, ws.r_loc, ws.dr, ws.af_idx, ws.wind,
                   ws.vel, hub, xs, omega, v_disk, nb, rtip, g.hub_radius, model.rho,
-                  model.kin_visc, model.options, model.skew_factor, pp.alpha, pp.cl, pp.cd,
+                  model.kin_visc, opts, model.skew_factor, pp.alpha, pp.cl, pp.cd,
                   pp.cm, pp.sep, pp.tab_off, pp.af_off, pp.logre, pp.ua, ws.ua_x,
                   ws.alpha_prev, 0.0, ws.phi_guess, ws.node, ws.force, ws.rotor)
         T += ws.rotor[R_THRUST]
@@ -192,8 +205,11 @@ def steady_loads(model: RotorModel, wind_speed: float, rpm: float, pitch_deg: fl
     P /= n_azimuth
     R = rtip * (math.cos(g.precone) if area == "swept" else 1.0)
     A = math.pi * R * R
-    q = 0.5 * model.rho * wind_speed ** 2
-    return SteadyResult(thrust=T, torque=Q, power=P, cp=P / (q * A * wind_speed),
-                        ct=T / (q * A), tsr=omega * R / wind_speed, node=node0)
+    # AeroDyn's RtAeroCp/Ct/TSR normalise with the rotor-averaged inflow along the shaft
+    # (RtVAvgxh), as the time-domain channels do; uniform wind here: U (x . shaft axis)
+    u_ax = abs(float(v_disk @ xs)) if normalise == "shaft" else wind_speed
+    q = 0.5 * model.rho * u_ax ** 2
+    return SteadyResult(thrust=T, torque=Q, power=P, cp=P / (q * A * u_ax),
+                        ct=T / (q * A), tsr=omega * R / u_ax, node=node0)
 
 

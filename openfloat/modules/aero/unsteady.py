@@ -21,6 +21,12 @@ Models (AeroDyn UA_Mod numbers):
   cl = x4 cl_alpha (alpha - alpha0) + (1 - x4) cl_fs(alpha) + dcl(alpha)
   = cl_st(alpha) + (x4 - f_st(alpha)) (cl_alpha (alpha - alpha0) - cl_fs(alpha)), cd, cm static.
 
+* ``UA_BL_QS = 3`` / ``UA_BL_QS_GONZALEZ = 2``  the Beddoes-Leishman models of AeroDyn
+  (Minnema/Pierce, Gonzalez) reduced to their **steady-state limit** (no states): cl, cd from
+  :mod:`.bl_steady_state` (the polar with the normal force capped at the file's C_nalpha line
+  where the Kirchhoff inversion saturates), cm static. Their dynamics (Kelvin chain, leading-edge
+  separation, vortex lift) are NOT modelled: use HGM or Oye for dynamic stall.
+
 dcl = cl_st - [f_st cl_alpha (alpha - alpha0) + (1 - f_st) cl_fs] (evaluated with the
 interpolated f_st, cl_fs) is the part of the static polar the Kirchhoff decomposition cannot
 represent (f_st clips at 1 where the polar lies above the lift line; interpolation between
@@ -52,11 +58,15 @@ import math
 import numba
 import numpy as np
 
-from .airfoil import UA_INDEX, polar_eval, polar_eval_ua
+from .airfoil import UA_INDEX, polar_eval, polar_eval_bl, polar_eval_ua
+from .bl_steady_state import UA_BL_GONZALEZ, UA_BL_MINNEMA_PIERCE
 
 UA_NONE = 0
 UA_HGM = 4
 UA_OYE = 6
+# B-L Gonzalez / Minnema-Pierce (AeroDyn UA_Mod 2 / 3): their steady-state limit only
+UA_BL_QS_GONZALEZ = UA_BL_GONZALEZ
+UA_BL_QS = UA_BL_MINNEMA_PIERCE
 U_MIN = 1.0  # m/s, below this UA states are frozen
 
 _IA0 = UA_INDEX["alpha0"]
@@ -70,8 +80,36 @@ _ITP = UA_INDEX["T_p"]
 _ICD0 = UA_INDEX["Cd0"]
 _ICUT = UA_INDEX["UACutout"]
 
-__all__ = ["UA_NONE", "UA_HGM", "UA_OYE", "ua_init", "ua_coefs", "ua_deriv", "ua_step",
+__all__ = ["UA_NONE", "UA_HGM", "UA_OYE", "UA_BL_QS", "UA_BL_QS_GONZALEZ", "is_stateful", "ua_mode_from_file", "ua_init", "ua_coefs", "ua_deriv", "ua_step",
            "ua_step_all", "ua_init_all"]
+
+
+def ua_mode_from_file(ua_mod: int) -> int:
+    """openfloat UA mode for an AeroDyn UA_Mod: 0 none, 2/3 B-L steady-state limit, 4 HGM, 5 HGM
+    (its vortex-lift extension not modelled), 6 Oye; 7 (Boeing-Vertol) and unknown values have no
+    model here: static polars. Every substitution is reported with a warning."""
+    import warnings
+
+    if ua_mod in (UA_NONE, UA_HGM, UA_OYE):
+        return ua_mod
+    if ua_mod in (UA_BL_QS, UA_BL_QS_GONZALEZ):
+        warnings.warn(f"aero: AeroDyn UA_Mod = {ua_mod} (Beddoes-Leishman) is modelled by its steady-state "
+                      "limit (bl_steady_state: the file's C_nalpha caps the attached-flow normal force); its "
+                      "dynamics are not: use unsteady: hgm or oye for dynamic stall", stacklevel=3)
+        return ua_mod
+    if ua_mod == 5:
+        warnings.warn("aero: AeroDyn UA_Mod = 5 (HGM with vortex lift) runs as HGM (UA_Mod 4) without the "
+                      "vortex-lift state", stacklevel=3)
+        return UA_HGM
+    warnings.warn(f"aero: AeroDyn UA_Mod = {ua_mod} has no model in openfloat; static polars are used "
+                  "(set unsteady: none | oye | hgm | bl_steady in the aero section to choose)", stacklevel=3)
+    return UA_NONE
+
+
+@numba.njit(cache=True)
+def is_stateful(mode):
+    """True for the models with states (HGM, Oye); the quasi-steady B-L modes have none."""
+    return mode == UA_HGM or mode == UA_OYE
 
 
 @numba.njit(cache=True)
@@ -100,6 +138,12 @@ def ua_coefs(mode, x, alpha, alpha_dot, U, chord, iaf, re, p_alpha, p_cl, p_cd, 
     """Unsteady (cl, cd, cm) from the states x and the current inputs (direct feedthrough)."""
     cl_s, cd_s, cm_s = polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha,
                                   re)
+    if mode == UA_BL_QS or mode == UA_BL_QS_GONZALEZ:
+        if U < U_MIN:
+            return cl_s, cd_s, cm_s
+        row = 2 if mode == UA_BL_QS else 4
+        cl_b, cd_b = polar_eval_bl(p_alpha, p_sep, tab_off, af_off, logre, iaf, alpha, re, row)
+        return cl_b, cd_b, cm_s
     t = _ua_row(af_off, iaf)
     a0 = p_ua[t, _IA0]
     if mode == UA_NONE or U < U_MIN or abs(alpha - a0) > p_ua[t, _ICUT]:
@@ -130,7 +174,7 @@ def ua_deriv(mode, x, alpha, alpha_dot, U, U_dot, chord, iaf, re, p_alpha, p_cl,
              p_sep, tab_off, af_off, logre, p_ua, dx):
     """State derivatives dx = f(x, u) of the HGM / Oye model (see module docstring)."""
     dx[:] = 0.0
-    if mode == UA_NONE or U < U_MIN:
+    if not is_stateful(mode) or U < U_MIN:
         return
     t = _ua_row(af_off, iaf)
     Tu = 0.5 * chord / U
@@ -192,7 +236,7 @@ def ua_step(mode, dt, x, alpha_a, alpha_b, U_a, U_b, chord, iaf, re, p_alpha, p_
     (T_u min(1/b1, 1/b2, T_p, T_f0)), so the explicit scheme stays stable and accurate for
     any dt. wk: preallocated (5, 4) scratch array.
     """
-    if mode == UA_NONE or dt <= 0.0 or min(U_a, U_b) < U_MIN:
+    if not is_stateful(mode) or dt <= 0.0 or min(U_a, U_b) < U_MIN:
         return
     ad = (alpha_b - alpha_a) / dt
     Ud = (U_b - U_a) / dt

@@ -4,11 +4,12 @@
   drag in the induction, no pitching moment, 12 azimuth sectors with 5 deg tilt and 2.5 deg
   precone): thrust, torque, power within 1 %;
 * against the published rigid-rotor peak Cp of Jonkman et al. (2009) and the rated point;
-* against the published OpenFAST steady-state curves of the *flexible* turbine (see the
-  tolerance note in ``test_published_flexible_steady_curve``).
+* against the published OpenFAST steady-state sweep with the deck's unsteady-airfoil model
+  (``test_published_openfast_steady_sweep``).
 """
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -16,7 +17,7 @@ import yaml
 
 from openfloat.io import rosco_data
 from openfloat.io.aerodyn import read_aerodyn
-from openfloat.modules.aero.bem import default_options
+from openfloat.modules.aero.bem import OPT_UA, default_options
 from openfloat.modules.aero.steady import rotor_from_aerodyn, steady_loads
 
 
@@ -113,19 +114,27 @@ def test_vs_ccblade_same_blade_nodes_polars(deck):
         assert abs(ours.power / ref["P"][0] - 1) < 1e-4
 
 
-def _aerodyn_model(deck):
+def _aerodyn_model(deck, *, static=False):
+    """The file's options (TipLoss, HubLoss, TanInd, skew, UA_Mod 3 -> B-L steady state);
+    ``static``: static polars (no unsteady-airfoil model), as WT_Perf / Jonkman et al. (2009)."""
     ad, geo = deck
-    return rotor_from_aerodyn(ad, **geo)   # the file's options: TipLoss, HubLoss, TanInd, skew
+    model = rotor_from_aerodyn(ad, **geo)
+    if static:
+        opts = model.options.copy()
+        opts[OPT_UA] = 0
+        model = replace(model, options=opts)
+    return model
 
 
 def test_published_rigid_peak_cp(deck):
-    """Jonkman et al. 2009: rigid-rotor peak Cp 0.482 at TSR 7.55, pitch 0."""
+    """Jonkman et al. 2009: rigid-rotor peak Cp 0.482 at TSR 7.55, pitch 0 (static polars, Cp and
+    TSR on the free wind speed)."""
     pub = _published()["rated"]
-    model = _aerodyn_model(deck)
+    model = _aerodyn_model(deck, static=True)
     U = 8.0
     R = model.geometry.rtip
     tsr = np.arange(6.8, 8.6, 0.05)
-    cp = np.array([steady_loads(model, U, t * U / R * 30 / math.pi, 0.0).cp for t in tsr])
+    cp = np.array([steady_loads(model, U, t * U / R * 30 / math.pi, 0.0, normalise="free").cp for t in tsr])
     j = int(np.argmax(cp))
     assert cp[j] == pytest.approx(pub["peak_cp"], rel=0.03)
     assert tsr[j] == pytest.approx(pub["tsr_at_peak_cp"], abs=0.3)
@@ -133,34 +142,32 @@ def test_published_rigid_peak_cp(deck):
 
 def test_published_rated_power(deck):
     """Rated point 11.4 m/s, 12.1 rpm, pitch 0: aerodynamic power = 5 MW / generator
-    efficiency, within 3 %."""
+    efficiency, within 3 % (static polars, as the 2009 definition)."""
     pub = _published()["rated"]
-    model = _aerodyn_model(deck)
+    model = _aerodyn_model(deck, static=True)
     res = steady_loads(model, pub["wind_mps"], pub["rotor_rpm"], 0.0)
     p_aero = pub["power_kw"] * 1e3 / pub["generator_efficiency"]
     assert res.power == pytest.approx(p_aero, rel=0.03)
 
 
-def test_published_flexible_steady_curve(deck):
-    """Cp and thrust vs the OpenFAST steady sweep of the *flexible* turbine at 8 and 18 m/s.
+@pytest.mark.parametrize("U", [5, 8, 11, 15, 18])
+def test_published_openfast_steady_sweep(deck, U):
+    """Cp and thrust vs the OpenFAST steady sweep (published.yaml, flexible turbine, AeroDyn with
+    the rosco deck's UA_Mod = 3) at its rotor speed and pitch, within 3 %.
 
-    Our rotor is rigid. Flapwise deflection (several metres at the tip) cones the flexible rotor
-    further and unloads it, so the rigid rotor must come out above the flexible one; the gap
-    measured is 3-5 % in Cp (8 m/s: +3.3 %, 18 m/s: +5.2 %), larger than the 3 % asked for,
-    so the bound here is 6 % and the direction is asserted. Thrust: the published column
-    includes ~95 kN of rotor weight along the tilted shaft (thrust_note), removed here.
+    AeroDyn solves the induction with the static polars and takes the section loads from the UA
+    model, whose steady state caps the attached normal force at the file's C_nalpha line (below
+    the polar slope of the DU airfoils): modelled by the B-L steady state (bl_steady_state.py).
+    Cp uses the inflow along the tilted shaft, as AeroDyn's RtAeroCp. With the static polars
+    instead the rotor is 5-8 % above the sweep (asserted: the effect is real, not a tolerance).
+    Thrust: the published column includes ~95 kN of rotor weight along the shaft (thrust_note).
     """
-    pub = _published()
-    rows = _rows(pub)
-    model = _aerodyn_model(deck)
-    for U in (8, 18):
-        row = rows[U]
-        res = steady_loads(model, float(U), row["rotor_rpm"], row["pitch_deg"])
-        assert res.cp == pytest.approx(row["cp_aero"], rel=0.06), U
-        assert res.cp > row["cp_aero"], U
-    row = rows[8]
-    res = steady_loads(model, 8.0, row["rotor_rpm"], row["pitch_deg"])
-    assert res.thrust / 1e3 == pytest.approx(row["thrust_kn"] - 95.0, rel=0.06)
+    row = _rows(_published())[U]
+    res = steady_loads(_aerodyn_model(deck), float(U), row["rotor_rpm"], row["pitch_deg"])
+    assert res.cp == pytest.approx(row["cp_aero"], rel=0.03)
+    static = steady_loads(_aerodyn_model(deck, static=True), float(U), row["rotor_rpm"], row["pitch_deg"])
+    assert static.cp > 1.04 * row["cp_aero"]
+    assert res.thrust / 1e3 == pytest.approx(row["thrust_kn"] - 95.0, rel=0.04)
 
 
 @pytest.mark.parametrize("mode", [4, 6])
