@@ -5,8 +5,10 @@ examples/mit_nrel_tlp_jonswap.yaml) with the central column split into ~50 drag-
 Reports microseconds per call of
 
   * ``calc_output`` (one evaluation: hydrostatics, interpolated radiation history, first-order
-    excitation of N wave components at the displaced position, Morison kinematics + loads of the strips),
-    with and without the strips, and with waves (N components) or still water;
+    excitation of N wave components, Morison kinematics + loads of the strips), with and without the
+    strips, with waves (N components) or still water, and for the kinematics summed at every call
+    (WaveDisp = 1 / ExctnDisp = 1) or precomputed at init and interpolated (WaveDisp = 0 /
+    ExctnDisp = 0, wave_series.py; init time and series size printed);
   * ``on_step_committed`` (the radiation convolution: history force over t_cut / dt committed steps),
 
 and the ratio of the evaluation cost to the 20 us target (the convolution is counted separately,
@@ -56,9 +58,17 @@ def main() -> None:
 
     if not reference_path("mit_nrel_tlp").exists():
         raise SystemExit("reference data ../shared/reference/mit_nrel_tlp not found (set OPENFLOAT_REFERENCE)")
+    und = {"morison": {"kinematics_at": "undisplaced"}, "excitation_at": "undisplaced"}
     cases = {
-        "waves + 48 strips": {},
-        "waves, no strips": {"hydro": {"members": None}},
+        "waves + 48 strips, WaveDisp=1 ExctnDisp=1 (direct sums)": {"hydro": {"morison": {"kinematics_at": "displaced"}}},
+        "waves + 48 strips, WaveDisp=0 ExctnDisp=1": {"hydro": {"morison": {"kinematics_at": "undisplaced"}}},
+        "waves + 48 strips, WaveDisp=0 ExctnDisp=0 (all precomputed)": {"hydro": dict(und)},
+        "waves + 48 strips, precomputed, wave_dt 0.25 s cubic": {"hydro": {"morison": {"kinematics_at": "undisplaced",
+                                                                                     "wave_dt": 0.25,
+                                                                                     "interpolation": "cubic"},
+                                                                         "excitation_at": "undisplaced"}},
+        "waves, no strips, ExctnDisp=1": {"hydro": {"members": None}},
+        "waves, no strips, ExctnDisp=0": {"hydro": {"members": None, "excitation_at": "undisplaced"}},
         "still water + 48 strips": {"environment": {"sea_state": {"waves": "still"}}},
         "still water, no strips": {"environment": {"sea_state": {"waves": "still"}}, "hydro": {"members": None}},
     }
@@ -71,7 +81,9 @@ def main() -> None:
             hyd["members"] = [{"name": "column", "joint1": [0.0, 0.0, -47.89], "joint2": [0.0, 0.0, 0.0],
                                "diameter": 18.0, "cd": 0.6, "terms": "drag_only", "max_strip_length": 1.0}]
         over["hydro"] = hyd
+        t0 = time.perf_counter()
         sim, s = hydro_slot(over)
+        t_init = time.perf_counter() - t0
         mm = s.u["platform"]
         mm.position[0] = [0.8, 0.1, -0.05]
         mm.velocity[0] = [0.3, 0.02, 0.01]
@@ -84,8 +96,12 @@ def main() -> None:
             s.module.calc_output(t[0], s.u, s.p, s.x, s.w)
 
         us = timeit(evaluate, 2000)
-        print(f"{label:<26} calc_output {us:8.2f} us  ({us / TARGET_US:5.2f} x target)  "
-              f"wave components {info.get('wave_components', 0)}, strips {info.get('morison_elements', 0)}")
+        ws = info.get("wave_series")
+        extra = (f", series {ws['megabytes']:.0f} MB ({ws['samples']} samples, dt {ws['dt']:.4g} s, "
+                 f"<= {ws['levels_max']} depth levels)" if ws else "")
+        print(f"{label:<62} calc_output {us:8.2f} us  ({us / TARGET_US:5.2f} x target)  "
+              f"components {info.get('wave_components', 0)}, strips {info.get('morison_elements', 0)}, "
+              f"init {t_init:.1f} s{extra}")
         if conv is None:
             y = s.module.calc_output(t[0], s.u, s.p, s.x, s.w)
             conv = timeit(lambda: s.module.on_step_committed(t[0], s.u, y, s.p, s.x, s.w), 2000)

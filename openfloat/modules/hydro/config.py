@@ -164,8 +164,21 @@ MEMBER = {
 }
 
 MORISON = {
-    "kinematics_at": Field("choice", choices=("displaced", "undisplaced"), default="displaced",
-                           description="wave kinematics at the displaced strips or at their rest position (WaveDisp)"),
+    "kinematics_at": Field("choice", choices=("undisplaced", "displaced"), default="undisplaced",
+                           description="HydroDyn WaveDisp: 'undisplaced' (WaveDisp = 0, the value of OpenFAST's "
+                                       "HydroDyn template and r-test decks) = wave kinematics at the strips' rest "
+                                       "positions, precomputed at init as time series and interpolated; "
+                                       "'displaced' (WaveDisp = 1) = summed over all wave components at the "
+                                       "displaced strips at every evaluation (cost ~ components x strips)"),
+    "wave_dt": Field("float", "s", minimum=0.0, exclusive_minimum=True, default=None,
+                     description="sample step of the precomputed kinematics (undisplaced; default: the simulation dt; "
+                                 "rounded down so that the sea's repeat period is a whole number of samples)"),
+    "interpolation": Field("choice", choices=("linear", "cubic"), default="linear",
+                           description="time interpolation of the precomputed kinematics: linear (exact at the "
+                                       "samples) or cubic Catmull-Rom (for a coarser wave_dt)"),
+    "max_memory_mb": Field("float", "MB", minimum=0.0, exclusive_minimum=True, default=2048.0,
+                           description="limit on the precomputed series (samples x (7 strips + 8 ends) x 4 bytes); "
+                                       "a warning is issued above 256 MB"),
 }
 
 DRIFT = {
@@ -195,6 +208,10 @@ SCHEMA = {
     "radiation": Field("section", schema=RADIATION, default={}, description="radiation memory"),
     "excitation": Field("choice", choices=("potential_flow", "none"), default="potential_flow",
                         description="first-order wave excitation from the potential-flow data (.3 or Capytaine)"),
+    "excitation_at": Field("choice", choices=("displaced", "undisplaced"), default="displaced",
+                           description="HydroDyn ExctnDisp: 'displaced' (ExctnDisp = 1) = incident-wave phase at the "
+                                       "displaced (x, y), summed per evaluation; 'undisplaced' (ExctnDisp = 0) = at "
+                                       "the rest position, precomputed as a time series and interpolated"),
     "drift": Field("section", schema=DRIFT, default={}, description="second-order mean / slow drift"),
     "members": Field("list", schema=MEMBER, default=None, description="Morison strip-theory members"),
     "morison": Field("section", schema=MORISON, default={}, description="Morison options"),

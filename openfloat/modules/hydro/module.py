@@ -40,6 +40,7 @@ from openfloat.modules.hydro.hydrostatics import HydrostaticProperties, buoyancy
 from openfloat.modules.hydro.platform_loads import hydro_step
 from openfloat.modules.hydro.radiation import RadiationMemory
 from openfloat.modules.hydro.sea_state import SeaState, build_sea_state, elevation_at
+from openfloat.modules.hydro.wave_series import WaveSeries, series_interp_row
 
 HYDRO_CHANNELS = tuple(ChannelSpec(n, u, d) for n, u, d in (
     ("HydroFxi", "N", "total hydrodynamic force x (incl. added mass)"),
@@ -72,6 +73,8 @@ class HydroParams:
     n_elev: int
     cur: np.ndarray         # current profile parameters (CurrentProfile.params)
     info: dict
+    series: object = None   # WaveSeries (precomputed undisplaced kinematics / excitation / elevation) or None
+    exc_series: bool = False
 
 
 @dataclass
@@ -227,13 +230,29 @@ class HydroModule(Module):
             info["morison_elements"] = mor.n_elements
             info["morison_ends"] = mor.n_ends
         info["wave_components"] = int(w.n)
+        # ---- precomputed series (WaveDisp = 0 for the strips, ExctnDisp = 0 for the excitation)
+        mcfg = config["morison"]
+        ser_mor = mor is not None and mcfg["kinematics_at"] == "undisplaced" and w.n > 0
+        ser_exc = exc[0] and config["excitation_at"] == "undisplaced"
+        series = None
+        if ser_mor or ser_exc:
+            from openfloat.modules.hydro.wave_series import build_wave_series
+
+            series = build_wave_series(sea, mor if ser_mor else None, t_max=context.t_max,
+                                       dt=mcfg["wave_dt"] or context.dt,
+                                       order=3 if mcfg["interpolation"] == "cubic" else 1,
+                                       exc=exc[1:] if ser_exc else None, rest=rest[:2],
+                                       max_mb=mcfg["max_memory_mb"],
+                                       where={"file": file, "line": lines.get("hydro.morison")})
+            info["wave_series"] = dict(series.info, morison=bool(ser_mor), excitation=bool(ser_exc))
         p = HydroParams(F0=F0, C=np.ascontiguousarray(C + add["linear_stiffness"]), B_lin=add["linear_damping"],
                         B_quad=add["quadratic_damping"], A_inf=A_inf, rest_position=rest,
                         W0=_instantaneous_weight(memory), has_memory=memory is not None, sea=sea, exc=exc,
                         drift=drift, morison=mor,
                         displaced_kinematics=(mor is None or config["morison"]["kinematics_at"] == "displaced"),
                         n_elev=int(sea.elevation_points.shape[0]),
-                        cur=np.ascontiguousarray(sea.current.params()), info=info)
+                        cur=np.ascontiguousarray(sea.current.params()), info=info, series=series,
+                        exc_series=bool(ser_exc))
         loads = LoadMesh.zeros(1, with_jacobian=True)
         loads.acc_jacobian[:] = -A_inf
         ne = mor.n_elements if mor is not None else 0
@@ -287,17 +306,20 @@ class HydroModule(Module):
         e, d = p.exc, p.drift
         loads = w.loads
         r = p.sea.ramp(t)
+        ser = p.series if p.series is not None else _SER
+        ser_mor = p.series is not None and ser.el.shape[1] + ser.end.shape[1] > 0
         if mor is None:
             hydro_step(t, r, mm.position[0], mm.orientation[0], mm.velocity[0], mm.angular_velocity[0], p.rest_position,
                        p.F0, p.C, p.B_lin, p.B_quad, xd.h_prev, xd.h_next, s, p.W0, p.A_inf,
                        e[0], e[1], e[2], e[3], e[4], e[5], d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], w.drift_work,
                        False, True, False, _BODY, _BODY, _TAB, 1.0, 9.8, 1025.0, 0, _CUR,
                        _GEO_EL, _GEO_END, _GEO_MEM, _ST_EL, _ST_END, _ST_EL, _ST_END, _ML, _AM, _EF,
-                       w.q, w.v, w.tmp6, w.f, loads.acc_jacobian)
+                       w.q, w.v, w.tmp6, w.f, loads.acc_jacobian,
+                       False, ser.dt, ser.wrap, ser.order, ser.el, ser.end, p.exc_series, ser.exc)
         else:
             sea = p.sea
             tab = sea.waves.table
-            if r < 1.0 and tab.shape[1]:
+            if r < 1.0 and tab.shape[1] and not ser_mor:
                 tab = w.tab
                 tab[:] = sea.waves.table
                 np.multiply(sea.waves.table[1], r, out=tab[1])
@@ -308,7 +330,8 @@ class HydroModule(Module):
                        True, p.displaced_kinematics, recompute, mor.body, mor.kin_body, tab,
                        sea.waves.depth, mor.g, mor.rho, mor.stretching, p.cur,
                        mor.geo_el, mor.geo_end, mor.geo_mem, w.st_el_kin, w.st_end_kin, mor.st_el, mor.st_end,
-                       mor.out_loads, mor.added_mass, mor.el_force, w.q, w.v, w.tmp6, w.f, loads.acc_jacobian)
+                       mor.out_loads, mor.added_mass, mor.el_force, w.q, w.v, w.tmp6, w.f, loads.acc_jacobian,
+                       ser_mor, ser.dt, ser.wrap, ser.order, ser.el, ser.end, p.exc_series, ser.exc)
         loads.position[0] = mm.position[0]
         loads.force[0] = w.f[:3]
         loads.moment[0] = w.f[3:]
@@ -337,7 +360,10 @@ class HydroModule(Module):
         a[:3] = mm.acceleration[0]
         a[3:] = mm.angular_acceleration[0]
         out[:6] = w.f + w.loads.acc_jacobian @ a
-        if p.n_elev:
+        if p.n_elev and p.series is not None and p.series.elev.shape[0]:
+            series_interp_row(t, p.series.dt, p.series.wrap, 1, p.series.elev, w.elev)
+            out[6:6 + p.n_elev] = w.elev
+        elif p.n_elev:
             elevation_at(p.sea, t, w.elev)
             out[6:6 + p.n_elev] = w.elev
 
@@ -366,3 +392,5 @@ _ST_END = np.zeros((0, 11))
 _ML = np.zeros((5, 6))
 _AM = np.zeros((6, 6))
 _EF = np.zeros((0, 3))
+_SER = WaveSeries(1.0, 1, False, 1, np.zeros((1, 0, 7), np.float32), np.zeros((1, 0, 8), np.float32),
+                  np.zeros((1, 6)), np.zeros((1, 0)), {})

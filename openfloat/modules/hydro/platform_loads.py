@@ -26,6 +26,7 @@ import numpy as np
 from openfloat.modules.hydro.drift import newman_drift_force
 from openfloat.modules.hydro.excitation import excitation_force
 from openfloat.modules.hydro.morison import morison_kinematics_kernel, morison_loads_kernel, move_points_rigidly
+from openfloat.modules.hydro.wave_series import series_interp_row, series_kinematics
 
 
 @numba.njit(cache=True)
@@ -53,14 +54,20 @@ def hydro_step(t, ramp, position, R, velocity, omega, rest, F0, C, B_lin, B_quad
                drift_on, d_w, d_kx, d_ky, d_amp, d_phase, d_P, d_Q, d_work,
                mor_on, displaced, recompute_kinematics, body, kin_body, wave_tab, depth, g, rho, stretching, cur,
                geo_el, geo_end, geo_mem, st_el_kin, st_end_kin, st_el, st_end, mor_loads, mor_am, el_force,
-               q, v, tmp6, f, jac):
+               q, v, tmp6, f, jac, ser_on, ser_dt, ser_wrap, ser_order, ser_el, ser_end, exc_ser_on, exc_ser):
     """All platform hydro loads of one evaluation into f (6,) and the acceleration Jacobian jac (6, 6).
 
     ramp scales the first-order excitation (and its square the drift); the Morison wave table passed
-    in is already scaled by the caller."""
+    in is already scaled by the caller. ser_on: Morison kinematics interpolated from the precomputed
+    series (wave_series.py, undisplaced nodes, ramp included); exc_ser_on: the excitation interpolated
+    from its series at the rest position (ExctnDisp = 0) instead of summed at the displaced (x, y)."""
     potential_flow_loads(position, R, velocity, omega, rest, F0, C, B_lin, B_quad, h_prev, h_next, s, W0,
                          q, v, f)
-    if exc_on:
+    if exc_ser_on:
+        series_interp_row(t, ser_dt, ser_wrap, ser_order, exc_ser, tmp6)
+        for i in range(6):
+            f[i] += ramp * tmp6[i]
+    elif exc_on:
         excitation_force(t, position[0], position[1], exc_w, exc_kx, exc_ky, exc_re, exc_im, tmp6)
         for i in range(6):
             f[i] += ramp * tmp6[i]
@@ -82,7 +89,10 @@ def hydro_step(t, ramp, position, R, velocity, omega, rest, F0, C, B_lin, B_quad
             for a in range(4):
                 for b in range(3):
                     kin_body[a, b] = body[a, b]
-        if recompute_kinematics:
+        if recompute_kinematics and ser_on:
+            series_kinematics(t, ser_dt, ser_wrap, ser_order, kin_body, geo_el, geo_end, ser_el, ser_end,
+                              st_el_kin, st_end_kin)
+        elif recompute_kinematics:
             morison_kinematics_kernel(kin_body, wave_tab, depth, g, rho, t, stretching, cur, geo_el, geo_end,
                                       st_el_kin, st_end_kin)
         st_el[:, :] = st_el_kin
