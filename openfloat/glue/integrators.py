@@ -20,7 +20,7 @@ from typing import Callable
 import numpy as np
 import scipy.linalg
 
-from openfloat.glue.solve import lu_solve_factored, newton_update
+from openfloat.glue.solve import lu_solve_factored, newton_correct
 
 Rhs = Callable[[float, np.ndarray], np.ndarray]
 
@@ -39,26 +39,66 @@ class RK4:
 
 
 class GeneralizedAlpha:
+    """First-order generalized-alpha with a modified Newton iteration (see the module docstring).
+
+    Newton iteration (docs/developer/integrators.md has the measurements behind each choice):
+
+    * predictor: ydot_{n+1}^(0) = ydot_n (default). ``predictor="extrapolate"`` extrapolates the
+      alpha-point derivative g = ydot_{n+alpha_m} = f(t_n + alpha_f dt, y_{n+alpha_f}), smooth in time
+      where ydot_n is not (for rho_inf = 1, ydot_{n+1} = 2 g - ydot_n carries a step-to-step sawtooth
+      as large as ydot): ydot_{n+1}^(0) = ydot_n + (2 g_n - g_{n-1} - ydot_n) / alpha_m. It starts 10x
+      closer but saved < 0.1 iteration per step on the flagship and, where the rhs is discontinuous,
+      can land on another solution of the step equation (integrators.md);
+    * convergence: the correction of the end-of-step state, c = gamma dt delta, in the weighted max
+      norm ||c|| = max_i |c_i| / (atol + rtol |y_{n+1,i}|) (units of the states: m, rad, m/s, rad/s);
+      converged when ||c_k|| <= 1, or, from the second iteration on, when the estimated remaining
+      error rho/(1 - rho) ||c_k|| <= 1 with the observed contraction rho = ||c_k|| / ||c_{k-1}||
+      (Hairer & Wanner, Solving ODEs II, sec. IV.8);
+    * Jacobian: finite differences, reused for ``jacobian_refresh`` steps; refreshed early when the
+      iteration contracts slower than ``rate_refresh``, and refreshed and retried once when it does
+      not converge in ``max_iter`` iterations or diverges (rho > 2; a weighted max norm can grow for
+      an iteration or two while the error moves between components, so rho in [1, 2] is tolerated).
+    """
+
     name = "generalized_alpha"
 
     def __init__(self, rho_inf: float = 1.0, jacobian_refresh: int = 200, max_iter: int = 10,
-                 rtol: float = 1e-7):
+                 rtol: float = 1e-4, atol: float = 1e-6, predictor: str = "previous",
+                 rate_refresh: float = 0.3):
         rho = float(rho_inf)
         self.am = (3.0 - rho) / (2.0 * (1.0 + rho))
         self.af = 1.0 / (1.0 + rho)
         self.gamma = 0.5 + self.am - self.af
         self.refresh = int(jacobian_refresh)
         self.max_iter = int(max_iter)
-        self.rtol = rtol
+        self.rtol = float(rtol)
+        self.atol = float(atol)
+        if predictor not in ("extrapolate", "previous"):
+            raise ValueError(predictor)
+        self.predictor = predictor
+        self.rate_refresh = float(rate_refresh)
         self._lu = None
         self._dt = None
         self._age = 0
+        self._stale = False
+        self._g = []            # alpha-point derivatives of the last two steps (same dt)
         self.ydot = None
         self.jacobian_evaluations = 0
         self.unconverged_steps = 0
+        self.steps = 0
+        self.newton_iterations = 0
 
     def start(self, f: Rhs, t: float, y: np.ndarray, ydot: np.ndarray) -> None:
         self.ydot = ydot.copy()
+        self._g = []
+
+    def stats(self) -> dict:
+        """Counters of the Newton iteration (for summaries and benchmarks)."""
+        n = max(self.steps, 1)
+        return {"steps": self.steps, "newton_iterations": self.newton_iterations,
+                "newton_iterations_per_step": self.newton_iterations / n,
+                "jacobian_evaluations": self.jacobian_evaluations,
+                "unconverged_steps": self.unconverged_steps}
 
     def _factor(self, f: Rhs, t: float, y: np.ndarray, dt: float) -> None:
         n = y.size
@@ -71,36 +111,64 @@ class GeneralizedAlpha:
             J[:, i] = (f(t, yp) - f0) / h
         S = self.am * np.eye(n) - self.af * self.gamma * dt * J
         self._lu = scipy.linalg.lu_factor(S)
+        if self._dt != dt:
+            self._g = []
         self._dt = dt
         self._age = 0
+        self._stale = False
         self.jacobian_evaluations += 1
 
+    def _predict(self, yd0: np.ndarray) -> np.ndarray:
+        if self.predictor == "extrapolate" and len(self._g) == 2:
+            g0, g1 = self._g
+            return yd0 + (2.0 * g1 - g0 - yd0) / self.am
+        return yd0.copy()
+
+    def _iterate(self, f: Rhs, t: float, y: np.ndarray, dt: float, yd0: np.ndarray, yd1: np.ndarray,
+                 y1: np.ndarray, delta: np.ndarray) -> tuple[bool, float]:
+        """Modified Newton on yd1 (in place); returns (converged, last contraction rate)."""
+        lu, piv = self._lu
+        c1 = self.gamma * dt
+        err_prev = -1.0
+        rate = 0.0
+        for _ in range(self.max_iter):
+            yaf = y + self.af * (y1 - y)
+            res = f(t + self.af * dt, yaf)
+            res -= yd0 + self.am * (yd1 - yd0)      # = -(residual)
+            lu_solve_factored(lu, piv, res, delta)
+            err = newton_correct(yd1, delta, y, yd0, dt, c1, self.rtol, self.atol, y1)
+            self.newton_iterations += 1
+            if err <= 1.0:
+                return True, rate
+            if err_prev > 0.0:
+                rate = err / err_prev
+                if rate > 2.0:
+                    return False, rate                # diverging: the Jacobian is unusable
+                if rate < 1.0 and rate / (1.0 - rate) * err <= 1.0:
+                    return True, rate
+            err_prev = err
+        return False, rate
+
     def step(self, f: Rhs, t: float, y: np.ndarray, dt: float, ydot_committed: np.ndarray):
-        if self._lu is None or self._dt != dt or self._age >= self.refresh:
+        if self._lu is None or self._dt != dt or self._age >= self.refresh or self._stale:
             self._factor(f, t, y, dt)
         self._age += 1
+        self.steps += 1
         yd0 = self.ydot
-        lu, piv = self._lu
         delta = np.empty_like(y)
+        y1 = np.empty_like(y)
         for attempt in range(2):
-            yd1 = yd0.copy()
-            converged = False
-            for _ in range(self.max_iter):
-                y1 = y + dt * yd0 + self.gamma * dt * (yd1 - yd0)
-                yaf = y + self.af * (y1 - y)
-                res = f(t + self.af * dt, yaf)
-                res -= yd0 + self.am * (yd1 - yd0)      # = -(residual)
-                lu_solve_factored(lu, piv, res, delta)
-                if newton_update(yd1, delta, self.rtol):
-                    converged = True
-                    break
+            yd1 = self._predict(yd0)
+            y1[:] = y + dt * yd0 + self.gamma * dt * (yd1 - yd0)
+            converged, rate = self._iterate(f, t, y, dt, yd0, yd1, y1, delta)
             if converged or attempt == 1:
                 break
             self._factor(f, t, y, dt)   # stale Jacobian: refresh once and retry
-            lu, piv = self._lu
         if not converged:
             self.unconverged_steps += 1
-        y1 = y + dt * yd0 + self.gamma * dt * (yd1 - yd0)
+        self._stale = rate > self.rate_refresh
+        g = yd0 + self.am * (yd1 - yd0)
+        self._g = [self._g[-1], g] if self._g else [g]
         self.ydot = yd1
         return y1, yd1
 

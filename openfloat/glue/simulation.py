@@ -450,6 +450,8 @@ class Simulation:
                    "sim_to_wall": (t_end / wall) if wall > 0 else None,
                    "integrator": self.integrator.name, "rhs_evaluations": self.n_eval,
                    "completed": diverged is None, "channels": channels}
+        if hasattr(self.integrator, "stats"):
+            summary["integrator_stats"] = self.integrator.stats()
         if diverged is not None:
             summary["diverged"] = {"time_s": diverged.time, "module": diverged.module,
                                    "state": diverged.state, "value": diverged.value, "message": str(diverged)}

@@ -78,7 +78,8 @@ def lu_solve_factored(lu, piv, b, out):
 
 @numba.njit(cache=True)
 def newton_update(yd1, delta, rtol):
-    """yd1 += delta; True when max|delta| <= rtol * max|yd1|."""
+    """yd1 += delta; True when max|delta| <= rtol * max|yd1| (the former global test, kept for
+    comparison studies; the integrator uses ``newton_correct``)."""
     dmax = 0.0
     ymax = 0.0
     for i in range(yd1.shape[0]):
@@ -90,6 +91,24 @@ def newton_update(yd1, delta, rtol):
         if b > ymax:
             ymax = b
     return dmax <= rtol * (ymax + 1e-12)
+
+
+@numba.njit(cache=True)
+def newton_correct(yd1, delta, y, yd0, c0, c1, rtol, atol, y1):
+    """One generalized-alpha Newton correction and its weighted size.
+
+    yd1 += delta, y1 = y + c0 yd0 + c1 (yd1 - yd0) (c0 = dt, c1 = gamma dt), and returns
+    max_i |c1 delta_i| / (atol + rtol |y1_i|): the correction of the end-of-step state y_{n+1} in a
+    weighted max norm (absolute + relative per state, as in DASSL/SUNDIALS error tests).
+    """
+    err = 0.0
+    for i in range(yd1.shape[0]):
+        yd1[i] += delta[i]
+        y1[i] = y[i] + c0 * yd0[i] + c1 * (yd1[i] - yd0[i])
+        e = abs(c1 * delta[i]) / (atol + rtol * abs(y1[i]))
+        if e > err:
+            err = e
+    return err
 
 
 @numba.njit(cache=True)
