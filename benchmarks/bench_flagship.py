@@ -39,8 +39,13 @@ def main() -> None:
     print(f"warm-up (init + 2 s): {time.perf_counter() - t0:.1f} s wall")
     r = run(DECK, t_max=a.tmax, overrides=over)
     wall = r.summary["wall_time_s"]
+    steps = round(a.tmax / r.summary["dt_s"])
+    st = r.summary.get("integrator_stats", {})
     print(f"flagship {a.tmax:g} s simulated (dt {a.dt or 'deck'}): time loop {wall:.1f} s wall, "
           f"{a.tmax / wall:.2f}x real time (target >= 10x); diverged: {r.diverged}")
+    print(f"rhs evaluations per step {r.summary['rhs_evaluations'] / steps:.2f}"
+          + (f" (Newton iterations {st['newton_iterations_per_step']:.2f}, Jacobians {st['jacobian_evaluations']},"
+             f" unconverged steps {st['unconverged_steps']})" if st else ""))
     if a.profile > 0:
         import cProfile
         import pstats
