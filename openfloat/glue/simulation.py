@@ -113,7 +113,8 @@ class Simulation:
         self.loaders = [s for s in self.slots if s is not self.structure]
         self._wire()
         self.integrator = make_integrator(sim["integrator"], **(
-            {"rho_inf": sim["rho_inf"], "jacobian_refresh": sim["jacobian_refresh"]}
+            {"rho_inf": sim["rho_inf"], "jacobian_refresh": sim["jacobian_refresh"], "rtol": sim["newton_rtol"],
+             "atol": sim["newton_atol"]}
             if sim["integrator"] == "generalized_alpha" else {}))
         self._build_channels()
         self.n_eval = 0

@@ -30,6 +30,12 @@ SIMULATION = {
                      description="generalized-alpha spectral radius at infinite frequency (1 = no numerical damping)"),
     "jacobian_refresh": Field("int", "steps", minimum=1, default=200,
                               description="generalized-alpha: steps between Jacobian refreshes"),
+    "newton_rtol": Field("float", minimum=0.0, exclusive_minimum=True, default=1e-4,
+                         description="generalized-alpha: relative tolerance of the Newton correction of the "
+                                     "end-of-step state (weighted max norm atol + rtol |y|)"),
+    "newton_atol": Field("float", "SI of each state", minimum=0.0, exclusive_minimum=True, default=1e-6,
+                         description="generalized-alpha: absolute tolerance of the Newton correction (m, rad, "
+                                     "m/s, rad/s of the states)"),
     "output_every": Field("int", "steps", minimum=1, default=1, description="record every n-th step"),
     "hold_within_step": Field("list", item_kind="choice", choices=("inflow", "aero", "hydro", "mooring"), default=[],
                               description="modules whose outputs are computed at each committed step and held "

@@ -83,3 +83,26 @@ def test_predictors_converge_to_the_same_step():
     np.testing.assert_allclose(runs["previous"][0], runs["extrapolate"][0], rtol=1e-7, atol=1e-9)
     with pytest.raises(ValueError):
         GeneralizedAlpha(predictor="quadratic")
+
+
+def test_newton_tolerances_come_from_the_deck(tmp_path):
+    """simulation.newton_rtol / newton_atol reach the integrator; a non-positive value is a deck error."""
+    import yaml
+
+    from openfloat.core.errors import DeckError
+    from openfloat.glue.simulation import Simulation
+    from openfloat.io.deck import load_deck
+
+    deck = {"openfloat": 1, "name": "tol",
+            "simulation": {"dt": 0.01, "t_max": 0.1, "newton_rtol": 3e-6, "newton_atol": 2e-9},
+            "environment": {"water_depth": 100.0},
+            "structure": {"bodies": [{"name": "body", "mass": 1.0e6, "cm": [0.0, 0.0, 0.0],
+                                      "inertia": [1e9, 1e9, 1e9]}]}}
+    path = tmp_path / "tol.yaml"
+    path.write_text(yaml.safe_dump(deck, sort_keys=False))
+    sim = Simulation(load_deck(path))
+    assert (sim.integrator.rtol, sim.integrator.atol) == (3e-6, 2e-9)
+    deck["simulation"]["newton_rtol"] = 0.0
+    path.write_text(yaml.safe_dump(deck, sort_keys=False))
+    with pytest.raises(DeckError, match="newton_rtol"):
+        load_deck(path)
