@@ -12,7 +12,9 @@ Reports microseconds per call of
   * ``on_step_committed`` (the radiation convolution: history force over t_cut / dt committed steps),
 
 and the ratio of the evaluation cost to the 20 us target (the convolution is counted separately,
-it runs once per step, not per evaluation).
+it runs once per step, not per evaluation). Last, an A/B in the same process of the displaced-position
+component sums alone (first-order excitation, Newman drift) with cos/sin from libm vs phasors.cos_sin
+(the time loop uses the latter; same values to ~1e-16).
 """
 
 from __future__ import annotations
@@ -108,6 +110,39 @@ def main() -> None:
             mem = s.x.xd.memory
             print(f"radiation convolution (once per committed step): {conv:8.2f} us "
                   f"({len(mem.pairs)} coefficient pairs x {mem.Krev.shape[-1]} kernel samples)")
+        if "ExctnDisp=1" in label and "no strips" in label:
+            sums_ab(s)
+
+
+def sums_ab(s) -> None:
+    """Excitation and Newman-drift sums at a displaced (x, y): libm cos/sin vs phasors.cos_sin."""
+    from openfloat.modules.hydro.drift import newman_drift_force, newman_drift_force_phasor
+    from openfloat.modules.hydro.excitation import excitation_force, excitation_force_phasor
+
+    _, w, kx, ky, cre, cim = s.p.exc
+    n = w.size
+    cs = np.zeros((3, n))
+    out = np.zeros(6)
+    rng = np.random.default_rng(0)
+    P, Q = rng.normal(size=(n, 6)), np.ones((n, 6))
+    amp, ph, dw = np.full(n, 0.05), rng.uniform(0, 2 * math.pi, n), np.zeros((4, 6))
+    t = [100.0]
+
+    def nxt():
+        t[0] += 0.0125
+        return t[0]
+    fns = {"excitation sum, libm cos/sin": lambda: excitation_force(nxt(), 0.8, 0.1, w, kx, ky, cre, cim, out),
+           "excitation sum, phasors.cos_sin": lambda: excitation_force_phasor(nxt(), 0.8, 0.1, w, kx, ky, cre, cim,
+                                                                             cs, out),
+           "Newman drift sum, libm cos/sin": lambda: newman_drift_force(nxt(), 0.8, 0.1, w, kx, ky, amp, ph, P, Q,
+                                                                        dw, out),
+           "Newman drift sum, phasors.cos_sin": lambda: newman_drift_force_phasor(nxt(), 0.8, 0.1, w, kx, ky, amp,
+                                                                                 ph, P, Q, cs, dw, out)}
+    for rep in range(2):
+        res = {k: timeit(f, 2000) for k, f in fns.items()}
+        a, b, c, d = res.values()
+        print(f"  A/B run {rep + 1} ({n} components): " + ", ".join(f"{k} {v:6.2f} us" for k, v in res.items())
+              + f"; ratios libm/phasor: excitation {a / b:4.1f}, drift {c / d:4.1f}")
 
 
 if __name__ == "__main__":

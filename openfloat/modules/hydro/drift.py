@@ -33,8 +33,9 @@ import numpy as np
 from openfloat.core.errors import DeckError
 from openfloat.modules.hydro.excitation import _as_components, interpolate_transfer, \
     rotate_loads_z
+from openfloat.modules.hydro.phasors import cos_sin
 
-__all__ = ["NewmanDrift", "newman_drift_force", "mean_drift"]
+__all__ = ["NewmanDrift", "newman_drift_force", "newman_drift_force_phasor", "mean_drift"]
 
 
 @numba.njit(cache=True)
@@ -54,6 +55,35 @@ def newman_drift_force(t, x, y, omega, kx, ky, amp, phase, P, Q, work, out):
         th = omega[j] * t - phase[j] - kx[j] * x - ky[j] * y
         c = amp[j] * np.cos(th)
         s = amp[j] * np.sin(th)
+        for i in range(n):
+            work[0, i] += P[j, i] * c
+            work[1, i] += P[j, i] * s
+            work[2, i] += Q[j, i] * c
+            work[3, i] += Q[j, i] * s
+    for i in range(n):
+        out[i] = work[0, i] * work[2, i] + work[1, i] * work[3, i]
+    return out
+
+
+@numba.njit(cache=True)
+def newman_drift_force_phasor(t, x, y, omega, kx, ky, amp, phase, P, Q, cs_work, work, out):
+    """Same as :func:`newman_drift_force`, cos/sin from :func:`phasors.cos_sin` (cs_work (3, >= n_c))."""
+    n = out.shape[0]
+    nc = omega.shape[0]
+    th = cs_work[0, :nc]
+    cc = cs_work[1, :nc]
+    ss = cs_work[2, :nc]
+    for j in range(nc):
+        th[j] = omega[j] * t - phase[j] - kx[j] * x - ky[j] * y
+    cos_sin(th, cc, ss)
+    for i in range(n):
+        work[0, i] = 0.0
+        work[1, i] = 0.0
+        work[2, i] = 0.0
+        work[3, i] = 0.0
+    for j in range(nc):
+        c = amp[j] * cc[j]
+        s = amp[j] * ss[j]
         for i in range(n):
             work[0, i] += P[j, i] * c
             work[1, i] += P[j, i] * s

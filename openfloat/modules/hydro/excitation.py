@@ -26,7 +26,9 @@ held at its first value; above the highest it is zero (the component is dropped,
 does). Headings outside a partial table are an error.
 
 The complex coefficients are computed once (:meth:`WaveExcitation.from_components`); the per-step
-cost is one cos/sin pair per component and 2 n multiply-adds (:func:`excitation_force`).
+cost is one cos/sin pair per component and 2 n multiply-adds. :func:`excitation_force_phasor` (used in
+the time loop) takes the cos/sin pairs from the vectorized fdlibm kernel of ``phasors.py`` (same values
+as libm to ~2e-16, ~6x cheaper); :func:`excitation_force` is the same sum through libm (reference).
 """
 
 from __future__ import annotations
@@ -37,8 +39,9 @@ import numba
 import numpy as np
 
 from openfloat.core.errors import DeckError
+from openfloat.modules.hydro.phasors import cos_sin
 
-__all__ = ["interpolate_transfer", "WaveExcitation", "excitation_force",
+__all__ = ["interpolate_transfer", "WaveExcitation", "excitation_force", "excitation_force_phasor",
            "excitation_time_series", "rotate_loads_z"]
 
 TWO_PI = 2.0 * np.pi
@@ -172,6 +175,27 @@ def excitation_force(t, x, y, omega, kx, ky, c_re, c_im, out):
         s = np.sin(th)
         for i in range(n):
             out[i] += c_re[k, i] * c - c_im[k, i] * s
+    return out
+
+
+@numba.njit(cache=True)
+def excitation_force_phasor(t, x, y, omega, kx, ky, c_re, c_im, work, out):
+    """Same sum as :func:`excitation_force`, cos/sin from :func:`phasors.cos_sin` (work (3, >= n_c) scratch)."""
+    n = out.shape[0]
+    nc = omega.shape[0]
+    th = work[0, :nc]
+    c = work[1, :nc]
+    s = work[2, :nc]
+    for k in range(nc):
+        th[k] = omega[k] * t - kx[k] * x - ky[k] * y
+    cos_sin(th, c, s)
+    for i in range(n):
+        out[i] = 0.0
+    for k in range(nc):
+        ck = c[k]
+        sk = s[k]
+        for i in range(n):
+            out[i] += c_re[k, i] * ck - c_im[k, i] * sk
     return out
 
 

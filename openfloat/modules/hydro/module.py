@@ -91,6 +91,7 @@ class HydroWork:
     elev: np.ndarray
     a6: np.ndarray
     tab: np.ndarray         # ramped copy of the wave table (Morison kinematics during the ramp)
+    cs: np.ndarray          # (3, n_components) phase / cos / sin scratch of the excitation and drift sums
 
 
 @dataclass
@@ -259,7 +260,8 @@ class HydroModule(Module):
         nd_ = mor.n_ends if mor is not None else 0
         wk = HydroWork(loads, np.zeros(6), np.zeros(6), np.zeros(6), np.zeros(6), np.zeros((4, 6)),
                        np.zeros((ne, 10)), np.zeros((nd_, 11)), math.nan, np.zeros(p.n_elev), np.zeros(6),
-                       np.zeros_like(sea.waves.table) if sea.ramp_time > 0 else sea.waves.table)
+                       np.zeros_like(sea.waves.table) if sea.ramp_time > 0 else sea.waves.table,
+                       np.zeros((3, max(exc[1].size, drift[1].size, 1))))
         xd = HydroMemoryState(memory, np.zeros(6), np.zeros(6), -context.dt)
         self._dt = context.dt
         return ModuleInit(p, States(xd=xd), {"platform": None}, {"platform_loads": loads}, wk)
@@ -315,7 +317,7 @@ class HydroModule(Module):
                        False, True, False, _BODY, _BODY, _TAB, 1.0, 9.8, 1025.0, 0, _CUR,
                        _GEO_EL, _GEO_END, _GEO_MEM, _ST_EL, _ST_END, _ST_EL, _ST_END, _ML, _AM, _EF,
                        w.q, w.v, w.tmp6, w.f, loads.acc_jacobian,
-                       False, ser.dt, ser.wrap, ser.order, ser.el, ser.end, p.exc_series, ser.exc)
+                       False, ser.dt, ser.wrap, ser.order, ser.el, ser.end, p.exc_series, ser.exc, w.cs)
         else:
             sea = p.sea
             tab = sea.waves.table
@@ -331,7 +333,7 @@ class HydroModule(Module):
                        sea.waves.depth, mor.g, mor.rho, mor.stretching, p.cur,
                        mor.geo_el, mor.geo_end, mor.geo_mem, w.st_el_kin, w.st_end_kin, mor.st_el, mor.st_end,
                        mor.out_loads, mor.added_mass, mor.el_force, w.q, w.v, w.tmp6, w.f, loads.acc_jacobian,
-                       ser_mor, ser.dt, ser.wrap, ser.order, ser.el, ser.end, p.exc_series, ser.exc)
+                       ser_mor, ser.dt, ser.wrap, ser.order, ser.el, ser.end, p.exc_series, ser.exc, w.cs)
         loads.position[0] = mm.position[0]
         loads.force[0] = w.f[:3]
         loads.moment[0] = w.f[3:]

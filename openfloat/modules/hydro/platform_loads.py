@@ -12,7 +12,8 @@ convolution (0 without memory). The acceleration-proportional loads are not in F
 acceleration Jacobian is ``jac = -(A_inf + A_mor(pose))`` (A_mor: the strips' body added mass).
 
 :func:`hydro_step` is the only call per evaluation (one numba dispatch): it runs
-:func:`potential_flow_loads`, ``excitation.excitation_force``, ``drift.newman_drift_force`` and the
+:func:`potential_flow_loads`, ``excitation.excitation_force_phasor``, ``drift.newman_drift_force_phasor``
+(the direct sums over the wave components at the displaced (x, y), cos/sin from ``phasors.cos_sin``) and the
 Morison kinematics and load kernels over preallocated buffers. Morison kinematics are evaluated at
 ``kin_body`` (the displaced pose, or the rest pose for undisplaced kinematics); with
 ``recompute_kinematics = False`` the kinematics of the previous call (same t, undisplaced) are reused.
@@ -23,8 +24,8 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-from openfloat.modules.hydro.drift import newman_drift_force
-from openfloat.modules.hydro.excitation import excitation_force
+from openfloat.modules.hydro.drift import newman_drift_force_phasor
+from openfloat.modules.hydro.excitation import excitation_force_phasor
 from openfloat.modules.hydro.morison import morison_kinematics_kernel, morison_loads_kernel, move_points_rigidly
 from openfloat.modules.hydro.wave_series import series_interp_row, series_kinematics
 
@@ -54,13 +55,15 @@ def hydro_step(t, ramp, position, R, velocity, omega, rest, F0, C, B_lin, B_quad
                drift_on, d_w, d_kx, d_ky, d_amp, d_phase, d_P, d_Q, d_work,
                mor_on, displaced, recompute_kinematics, body, kin_body, wave_tab, depth, g, rho, stretching, cur,
                geo_el, geo_end, geo_mem, st_el_kin, st_end_kin, st_el, st_end, mor_loads, mor_am, el_force,
-               q, v, tmp6, f, jac, ser_on, ser_dt, ser_wrap, ser_order, ser_el, ser_end, exc_ser_on, exc_ser):
+               q, v, tmp6, f, jac, ser_on, ser_dt, ser_wrap, ser_order, ser_el, ser_end, exc_ser_on, exc_ser,
+               cs_work):
     """All platform hydro loads of one evaluation into f (6,) and the acceleration Jacobian jac (6, 6).
 
     ramp scales the first-order excitation (and its square the drift); the Morison wave table passed
     in is already scaled by the caller. ser_on: Morison kinematics interpolated from the precomputed
     series (wave_series.py, undisplaced nodes, ramp included); exc_ser_on: the excitation interpolated
-    from its series at the rest position (ExctnDisp = 0) instead of summed at the displaced (x, y)."""
+    from its series at the rest position (ExctnDisp = 0) instead of summed at the displaced (x, y).
+    cs_work (3, >= number of wave components): phase / cos / sin scratch of the component sums."""
     potential_flow_loads(position, R, velocity, omega, rest, F0, C, B_lin, B_quad, h_prev, h_next, s, W0,
                          q, v, f)
     if exc_ser_on:
@@ -68,11 +71,12 @@ def hydro_step(t, ramp, position, R, velocity, omega, rest, F0, C, B_lin, B_quad
         for i in range(6):
             f[i] += ramp * tmp6[i]
     elif exc_on:
-        excitation_force(t, position[0], position[1], exc_w, exc_kx, exc_ky, exc_re, exc_im, tmp6)
+        excitation_force_phasor(t, position[0], position[1], exc_w, exc_kx, exc_ky, exc_re, exc_im, cs_work, tmp6)
         for i in range(6):
             f[i] += ramp * tmp6[i]
     if drift_on:
-        newman_drift_force(t, position[0], position[1], d_w, d_kx, d_ky, d_amp, d_phase, d_P, d_Q, d_work, tmp6)
+        newman_drift_force_phasor(t, position[0], position[1], d_w, d_kx, d_ky, d_amp, d_phase, d_P, d_Q, cs_work,
+                                  d_work, tmp6)
         for i in range(6):
             f[i] += ramp * ramp * tmp6[i]
     for i in range(6):
