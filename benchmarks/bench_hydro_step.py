@@ -125,6 +125,7 @@ def sums_ab(s) -> None:
     out = np.zeros(6)
     rng = np.random.default_rng(0)
     P, Q = rng.normal(size=(n, 6)), np.ones((n, 6))
+    PT, QT, creT, cimT = (np.ascontiguousarray(a.T) for a in (P, Q, cre, cim))
     amp, ph, dw = np.full(n, 0.05), rng.uniform(0, 2 * math.pi, n), np.zeros((4, 6))
     t = [100.0]
 
@@ -132,12 +133,12 @@ def sums_ab(s) -> None:
         t[0] += 0.0125
         return t[0]
     fns = {"excitation sum, libm cos/sin": lambda: excitation_force(nxt(), 0.8, 0.1, w, kx, ky, cre, cim, out),
-           "excitation sum, phasors.cos_sin": lambda: excitation_force_phasor(nxt(), 0.8, 0.1, w, kx, ky, cre, cim,
+           "excitation sum, phasors.cos_sin": lambda: excitation_force_phasor(nxt(), 0.8, 0.1, w, kx, ky, creT, cimT,
                                                                              cs, out),
            "Newman drift sum, libm cos/sin": lambda: newman_drift_force(nxt(), 0.8, 0.1, w, kx, ky, amp, ph, P, Q,
                                                                         dw, out),
            "Newman drift sum, phasors.cos_sin": lambda: newman_drift_force_phasor(nxt(), 0.8, 0.1, w, kx, ky, amp,
-                                                                                 ph, P, Q, cs, dw, out)}
+                                                                                 ph, PT, QT, cs, dw, out)}
     for rep in range(2):
         res = {k: timeit(f, 2000) for k, f in fns.items()}
         a, b, c, d = res.values()

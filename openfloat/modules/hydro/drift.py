@@ -65,10 +65,10 @@ def newman_drift_force(t, x, y, omega, kx, ky, amp, phase, P, Q, work, out):
     return out
 
 
-@numba.njit(cache=True)
-def newman_drift_force_phasor(t, x, y, omega, kx, ky, amp, phase, P, Q, cs_work, work, out):
-    """Same as :func:`newman_drift_force`, cos/sin from :func:`phasors.cos_sin` (cs_work (3, >= n_c))."""
-    n = out.shape[0]
+@numba.njit(cache=True, fastmath={"reassoc", "contract"})
+def newman_drift_force_phasor(t, x, y, omega, kx, ky, amp, phase, PT, QT, cs_work, work, out):
+    """Same as :func:`newman_drift_force`, cos/sin from :func:`phasors.cos_sin`; PT, QT (n, n_c) the
+    transposed P, Q (vectorized reductions; fastmath: reassociation and FMAs only); cs_work (3, >= n_c)."""
     nc = omega.shape[0]
     th = cs_work[0, :nc]
     cc = cs_work[1, :nc]
@@ -76,21 +76,24 @@ def newman_drift_force_phasor(t, x, y, omega, kx, ky, amp, phase, P, Q, cs_work,
     for j in range(nc):
         th[j] = omega[j] * t - phase[j] - kx[j] * x - ky[j] * y
     cos_sin(th, cc, ss)
-    for i in range(n):
-        work[0, i] = 0.0
-        work[1, i] = 0.0
-        work[2, i] = 0.0
-        work[3, i] = 0.0
     for j in range(nc):
-        c = amp[j] * cc[j]
-        s = amp[j] * ss[j]
-        for i in range(n):
-            work[0, i] += P[j, i] * c
-            work[1, i] += P[j, i] * s
-            work[2, i] += Q[j, i] * c
-            work[3, i] += Q[j, i] * s
-    for i in range(n):
-        out[i] = work[0, i] * work[2, i] + work[1, i] * work[3, i]
+        cc[j] *= amp[j]
+        ss[j] *= amp[j]
+    for i in range(out.shape[0]):
+        a0 = 0.0
+        a1 = 0.0
+        a2 = 0.0
+        a3 = 0.0
+        for j in range(nc):
+            a0 += PT[i, j] * cc[j]
+            a1 += PT[i, j] * ss[j]
+            a2 += QT[i, j] * cc[j]
+            a3 += QT[i, j] * ss[j]
+        work[0, i] = a0
+        work[1, i] = a1
+        work[2, i] = a2
+        work[3, i] = a3
+        out[i] = a0 * a2 + a1 * a3
     return out
 
 

@@ -178,10 +178,11 @@ def excitation_force(t, x, y, omega, kx, ky, c_re, c_im, out):
     return out
 
 
-@numba.njit(cache=True)
-def excitation_force_phasor(t, x, y, omega, kx, ky, c_re, c_im, work, out):
-    """Same sum as :func:`excitation_force`, cos/sin from :func:`phasors.cos_sin` (work (3, >= n_c) scratch)."""
-    n = out.shape[0]
+@numba.njit(cache=True, fastmath={"reassoc", "contract"})
+def excitation_force_phasor(t, x, y, omega, kx, ky, c_reT, c_imT, work, out):
+    """Same sum as :func:`excitation_force`, cos/sin from :func:`phasors.cos_sin`; coefficients
+    transposed, c_reT, c_imT (n, n_c) contiguous, so each load component is one vectorized reduction
+    (fastmath: reassociation of that sum and FMAs only; work (3, >= n_c) scratch)."""
     nc = omega.shape[0]
     th = work[0, :nc]
     c = work[1, :nc]
@@ -189,13 +190,11 @@ def excitation_force_phasor(t, x, y, omega, kx, ky, c_re, c_im, work, out):
     for k in range(nc):
         th[k] = omega[k] * t - kx[k] * x - ky[k] * y
     cos_sin(th, c, s)
-    for i in range(n):
-        out[i] = 0.0
-    for k in range(nc):
-        ck = c[k]
-        sk = s[k]
-        for i in range(n):
-            out[i] += c_re[k, i] * ck - c_im[k, i] * sk
+    for i in range(out.shape[0]):
+        acc = 0.0
+        for k in range(nc):
+            acc += c_reT[i, k] * c[k] - c_imT[i, k] * s[k]
+        out[i] = acc
     return out
 
 

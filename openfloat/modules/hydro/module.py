@@ -75,6 +75,8 @@ class HydroParams:
     info: dict
     series: object = None   # WaveSeries (precomputed undisplaced kinematics / excitation / elevation) or None
     exc_series: bool = False
+    exc_T: tuple = None     # (c_re.T, c_im.T) contiguous (n, n_c): layout of the per-evaluation sum
+    drift_T: tuple = None   # (P.T, Q.T) contiguous
 
 
 @dataclass
@@ -253,7 +255,9 @@ class HydroModule(Module):
                         displaced_kinematics=(mor is None or config["morison"]["kinematics_at"] == "displaced"),
                         n_elev=int(sea.elevation_points.shape[0]),
                         cur=np.ascontiguousarray(sea.current.params()), info=info, series=series,
-                        exc_series=bool(ser_exc))
+                        exc_series=bool(ser_exc),
+                        exc_T=(np.ascontiguousarray(exc[4].T), np.ascontiguousarray(exc[5].T)),
+                        drift_T=(np.ascontiguousarray(drift[6].T), np.ascontiguousarray(drift[7].T)))
         loads = LoadMesh.zeros(1, with_jacobian=True)
         loads.acc_jacobian[:] = -A_inf
         ne = mor.n_elements if mor is not None else 0
@@ -313,7 +317,8 @@ class HydroModule(Module):
         if mor is None:
             hydro_step(t, r, mm.position[0], mm.orientation[0], mm.velocity[0], mm.angular_velocity[0], p.rest_position,
                        p.F0, p.C, p.B_lin, p.B_quad, xd.h_prev, xd.h_next, s, p.W0, p.A_inf,
-                       e[0], e[1], e[2], e[3], e[4], e[5], d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], w.drift_work,
+                       e[0], e[1], e[2], e[3], p.exc_T[0], p.exc_T[1], d[0], d[1], d[2], d[3], d[4], d[5], p.drift_T[0],
+                       p.drift_T[1], w.drift_work,
                        False, True, False, _BODY, _BODY, _TAB, 1.0, 9.8, 1025.0, 0, _CUR,
                        _GEO_EL, _GEO_END, _GEO_MEM, _ST_EL, _ST_END, _ST_EL, _ST_END, _ML, _AM, _EF,
                        w.q, w.v, w.tmp6, w.f, loads.acc_jacobian,
@@ -328,7 +333,8 @@ class HydroModule(Module):
                 recompute = True
             hydro_step(t, r, mm.position[0], mm.orientation[0], mm.velocity[0], mm.angular_velocity[0], p.rest_position,
                        p.F0, p.C, p.B_lin, p.B_quad, xd.h_prev, xd.h_next, s, p.W0, p.A_inf,
-                       e[0], e[1], e[2], e[3], e[4], e[5], d[0], d[1], d[2], d[3], d[4], d[5], d[6], d[7], w.drift_work,
+                       e[0], e[1], e[2], e[3], p.exc_T[0], p.exc_T[1], d[0], d[1], d[2], d[3], d[4], d[5], p.drift_T[0],
+                       p.drift_T[1], w.drift_work,
                        True, p.displaced_kinematics, recompute, mor.body, mor.kin_body, tab,
                        sea.waves.depth, mor.g, mor.rho, mor.stretching, p.cur,
                        mor.geo_el, mor.geo_end, mor.geo_mem, w.st_el_kin, w.st_end_kin, mor.st_el, mor.st_end,

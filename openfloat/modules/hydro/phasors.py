@@ -45,9 +45,12 @@ _C6 = -1.13596475577881948265e-11
 THETA_MAX = 2.0 ** 19 * math.pi
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, fastmath={"contract"})
 def cos_sin(theta, c, s):
-    """c[k], s[k] = cos(theta[k]), sin(theta[k]) (arrays of the same length, filled in place)."""
+    """c[k], s[k] = cos(theta[k]), sin(theta[k]) (arrays of the same length, filled in place).
+
+    fastmath only allows fused multiply-adds (n PIO2_1 is exact, so the reduction is unchanged; the
+    kernels' polynomials round once less); the quadrant logic is in floats so the loop vectorizes."""
     n_out = theta.shape[0]
     big = False
     for k in range(n_out):
@@ -58,13 +61,15 @@ def cos_sin(theta, c, s):
         z = r * r
         sr = r + r * z * (_S1 + z * (_S2 + z * (_S3 + z * (_S4 + z * (_S5 + z * _S6)))))
         cr = 1.0 - 0.5 * z + z * z * (_C1 + z * (_C2 + z * (_C3 + z * (_C4 + z * (_C5 + z * _C6)))))
-        q = int(fn) & 3
-        # q = 0: (c, s); 1: (-s, c); 2: (-c, -s); 3: (s, -c)
-        swap = (q & 1) == 1
-        a = sr if swap else cr
-        b = cr if swap else sr
-        c[k] = -a if (q == 1 or q == 2) else a
-        s[k] = -b if q >= 2 else b
+        # quadrant q = fn mod 4 -> (cos, sin) = (c, s), (-s, c), (-c, -s), (s, -c)
+        h = 0.5 * fn
+        even = h == np.floor(h)
+        q4 = 0.25 * fn
+        q4 -= np.floor(q4)                 # 0, 0.25, 0.5, 0.75
+        a = cr if even else sr
+        b = sr if even else cr
+        c[k] = -a if (q4 == 0.25 or q4 == 0.5) else a
+        s[k] = -b if q4 >= 0.5 else b
     if big:
         for k in range(n_out):
             if abs(theta[k]) >= THETA_MAX:

@@ -63,6 +63,7 @@ def hydro_step(t, ramp, position, R, velocity, omega, rest, F0, C, B_lin, B_quad
     in is already scaled by the caller. ser_on: Morison kinematics interpolated from the precomputed
     series (wave_series.py, undisplaced nodes, ramp included); exc_ser_on: the excitation interpolated
     from its series at the rest position (ExctnDisp = 0) instead of summed at the displaced (x, y).
+    exc_re / exc_im and d_P / d_Q are the transposed coefficient tables (6, n_components), contiguous;
     cs_work (3, >= number of wave components): phase / cos / sin scratch of the component sums."""
     potential_flow_loads(position, R, velocity, omega, rest, F0, C, B_lin, B_quad, h_prev, h_next, s, W0,
                          q, v, f)

@@ -50,9 +50,10 @@ def test_excitation_sum_equals_libm_sum(spread):
     worst = 0.0
     for t, x, y in zip(rng.uniform(0, 10800, 200), rng.uniform(-30, 30, 200), rng.uniform(-10, 10, 200)):
         excitation_force(t, x, y, w, kx, ky, c_re, c_im, a)
-        excitation_force_phasor(t, x, y, w, kx, ky, c_re, c_im, work, b)
+        excitation_force_phasor(t, x, y, w, kx, ky, c_re.T.copy(), c_im.T.copy(), work, b)
         worst = max(worst, float(np.max(np.abs(a - b) / scale)))
-    assert worst < 1e-14
+    # both are the same sum up to its order of summation: bound n_c eps sum|c_k| for each (Higham 4.2)
+    assert worst < 2 * w.size * 2.3e-16
 
 
 def test_newman_drift_sum_equals_libm_sum():
@@ -66,8 +67,8 @@ def test_newman_drift_sum_equals_libm_sum():
     scale = (np.abs(P) * amp[:, None]).sum(axis=0) * amp.sum()
     for t, x, y in zip(rng.uniform(0, 3600, 100), rng.uniform(-20, 20, 100), rng.uniform(-5, 5, 100)):
         newman_drift_force(t, x, y, w, kx, ky, amp, ph, P, Q, wk, a)
-        newman_drift_force_phasor(t, x, y, w, kx, ky, amp, ph, P, Q, cs, wk, b)
-        assert np.all(np.abs(a - b) <= 1e-14 * scale)
+        newman_drift_force_phasor(t, x, y, w, kx, ky, amp, ph, P.T.copy(), Q.T.copy(), cs, wk, b)
+        assert np.all(np.abs(a - b) <= 4 * w.size * 2.3e-16 * scale)
 
 
 def test_module_applies_the_libm_excitation_at_the_displaced_position():
