@@ -38,11 +38,41 @@ __all__ = ["Polar", "PackedPolars", "UA_INDEX", "polar_from_table", "pack_polars
 
 #: Columns of PackedPolars.ua (one row per table).
 UA_INDEX = {"alpha0": 0, "cl_alpha": 1, "A1": 2, "A2": 3, "b1": 4, "b2": 5, "T_f0": 6,
-            "T_p": 7, "Cd0": 8, "Cm0": 9, "x_cp_bar": 10, "UACutout": 11}
+            "T_p": 7, "Cd0": 8, "Cm0": 9, "x_cp_bar": 10, "UACutout": 11,
+            # Beddoes-Leishman (AeroDyn UA_Mod 3) coefficients; a_s = speed of sound [m/s]
+            "C_nalpha": 12, "Cn1": 13, "Cn2": 14, "T_V0": 15, "T_VL": 16, "b5": 17, "A5": 18,
+            "St_sh": 19, "filtCutOff": 20, "a_s": 21}
 N_UA = len(UA_INDEX)
-# AeroDyn defaults for the HGM model (Jones' two-term approximation of Wagner's function).
+# AeroDyn defaults (AirfoilInfo): Jones' two-term approximation of Wagner's function (A1, A2,
+# b1, b2), the B-L time constants, filtCutOff as a reduced frequency (OpenFAST >= 3), and
+# AeroDyn's default speed of sound.
 _UA_DEFAULTS = {"A1": 0.3, "A2": 0.7, "b1": 0.14, "b2": 0.53, "T_f0": 3.0, "T_p": 1.7,
-                "x_cp_bar": 0.2, "UACutout": math.radians(45.0)}
+                "x_cp_bar": 0.2, "UACutout": math.radians(45.0), "T_V0": 6.0, "T_VL": 11.0,
+                "b5": 5.0, "A5": 1.0, "St_sh": 0.19, "filtCutOff": 0.5, "a_s": 335.0}
+
+
+def _default_cn1_cn2(p: "Polar", alpha0: float, cn_alpha: float, cd0: float) -> tuple[float, float]:
+    """Cn1, Cn2 when the file gives none: the static normal force at alpha1 / alpha2, the angles
+    where the separation point of the Kirchhoff inversion (with C_nalpha) falls to 0.7 above / below
+    alpha0 (AeroDyn's AirfoilInfo derives them the same way from the polar)."""
+    a = p.alpha
+    cn = p.cl * np.cos(a) + (p.cd - cd0) * np.sin(a)
+    lin = cn_alpha * (a - alpha0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        root = np.sqrt(np.clip(np.where(np.abs(lin) > 1e-12, cn / lin, 1.0), 0.0, None))
+    f = np.clip((2.0 * root - 1.0) ** 2, 0.0, 1.0)
+    out = []
+    for side in (1.0, -1.0):
+        a1 = p.ua.get("alpha1" if side > 0 else "alpha2")
+        if a1 is None:
+            m = (side * (a - alpha0) > 0.0) & (side * (a - alpha0) < math.radians(40.0))
+            idx = np.flatnonzero(m & (f < 0.7))
+            if idx.size:
+                a1 = float(a[idx[0]] if side > 0 else a[idx[-1]])
+            else:
+                a1 = alpha0 + side * math.radians(15.0)
+        out.append(float(np.interp(a1, a, cn)))
+    return out[0], out[1]
 
 
 @dataclass(frozen=True)
@@ -201,6 +231,13 @@ def pack_polars(airfoils: Sequence[Sequence[Polar]]) -> PackedPolars:
                 row[UA_INDEX[nm]] = float(p.ua.get(nm, v))
             row[UA_INDEX["Cd0"]] = float(p.ua.get("Cd0", np.interp(a0, p.alpha, p.cd)))
             row[UA_INDEX["Cm0"]] = float(p.ua.get("Cm0", np.interp(a0, p.alpha, p.cm)))
+            row[UA_INDEX["C_nalpha"]] = cna
+            if "Cn1" in p.ua and "Cn2" in p.ua:
+                row[UA_INDEX["Cn1"]], row[UA_INDEX["Cn2"]] = float(p.ua["Cn1"]), float(p.ua["Cn2"])
+            else:
+                c1, c2 = _default_cn1_cn2(p, a0, cna, cd0)
+                row[UA_INDEX["Cn1"]] = float(p.ua.get("Cn1", c1))
+                row[UA_INDEX["Cn2"]] = float(p.ua.get("Cn2", c2))
             if no_lift:
                 row[UA_INDEX["UACutout"]] = -1.0  # UA off: static polar (as for cylinders)
             al.append(p.alpha); cl.append(p.cl); cd.append(p.cd); cm.append(p.cm)

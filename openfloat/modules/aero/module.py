@@ -57,8 +57,9 @@ from openfloat.modules.aero.channels import (NODE_QUANTITY_SPECS, ROTOR_CHANNELS
 from openfloat.modules.aero.config import BEM as BEM_SCHEMA
 from openfloat.modules.aero.tower_influence import (TWR_NONE, TWR_POTENTIAL, TWR_POTENTIAL_BAK,
                                                     tower_disturbed_wind, tower_drag_loads)
-from openfloat.modules.aero.unsteady import (UA_BL_QS, UA_HGM, UA_NONE, UA_OYE, is_stateful, ua_init_all,
-                                             ua_mode_from_file, ua_step_all)
+from openfloat.modules.aero.beddoes_leishman import K_STEP, K_TIME
+from openfloat.modules.aero.unsteady import (UA_BL, UA_BL_QS, UA_HGM, UA_NONE, UA_NX, UA_OYE, is_stateful,
+                                             ua_init_all, ua_mode_from_file, ua_step_all)
 
 # ------------------------------------------------------------------------------ rotor set-up
 _ROSCO_FILES = {
@@ -142,7 +143,7 @@ def setup_rotor(config: dict, *, file: str | None = None, lines: dict | None = N
         return bool(file_value) if v is None else bool(v)
 
     ua_choice = config.get("unsteady", "file")
-    ua = {"none": UA_NONE, "oye": UA_OYE, "hgm": UA_HGM, "bl_steady": UA_BL_QS}.get(ua_choice)
+    ua = {"none": UA_NONE, "oye": UA_OYE, "hgm": UA_HGM, "bl": UA_BL, "bl_steady": UA_BL_QS}.get(ua_choice)
     if ua is None:
         ua = ua_mode_from_file(ad.ua_mod)
     drag = config.get("drag_in_induction")
@@ -393,6 +394,7 @@ class AeroWork:
         self.alpha_new = np.zeros((nb, nn))
         self.U_new = np.zeros((nb, nn))
         self.ua_wk = np.zeros((5, 4))
+        self.ua_eval = np.zeros((nb, nn, UA_NX))   # B-L states + evaluation step (calc_output)
         self.mapped = False
         self.j0 = self.j1 = self.w0 = self.w1 = None
         self.blade_loads = None
@@ -459,7 +461,7 @@ class AeroModule(Module):
             tower_diam=np.ascontiguousarray(tw.diam if tw is not None else [0.0, 0.0], dtype=float),
             tower_cd=np.ascontiguousarray(tw.cd if tw is not None else [0.0, 0.0], dtype=float),
             node_channels=tuple(node_list), node_channel_specs=tuple(node_specs))
-        xd = AeroDiscrete(ua=np.zeros((nb, nn, 4)), alpha_now=np.zeros((nb, nn)), alpha_prev=np.zeros((nb, nn)),
+        xd = AeroDiscrete(ua=np.zeros((nb, nn, UA_NX)), alpha_now=np.zeros((nb, nn)), alpha_prev=np.zeros((nb, nn)),
                           U_now=np.zeros((nb, nn)), U_prev=np.zeros((nb, nn)), re_now=np.zeros((nb, nn)))
         w = AeroWork(p)
         inputs = {"blade_pitch": p.pitch_default.copy()}
@@ -551,13 +553,20 @@ class AeroModule(Module):
                 a_prev, dt_ua = xd.alpha_prev, (t - xd.t_prev if xd.t_now > xd.t_prev else 0.0)
         else:
             a_prev, dt_ua = xd.alpha_now, 0.0
+        ua_x = xd.ua
+        if p.ua_mode == UA_BL:
+            # discrete B-L: outputs = one recursion step from the states' time to t (0: stored outputs)
+            np.copyto(w.ua_eval, xd.ua)
+            s_ua = t - xd.ua[0, 0, K_TIME]
+            w.ua_eval[..., K_STEP] = s_ua if s_ua > 1e-9 else 0.0
+            ua_x = w.ua_eval
         pp = p.setup.model.polars
         g = p.setup.model.geometry
         _bem.bem_rotor(ws.pos, ws.frames, ws.theta, ws.chord, ws.r_loc, ws.dr, ws.af_idx, ws.wind, ws.vel,
                        hub.position[0], shaft, omega, v_disk, p.n_blades, p.rtip, p.rhub, p.rho,
                        p.setup.model.kin_visc, p.opts if use_ua else p.opts_static, p.setup.model.skew_factor,
                        pp.alpha, pp.cl, pp.cd, pp.cm, pp.sep, pp.tab_off, pp.af_off, pp.logre, pp.ua,
-                       xd.ua, a_prev, dt_ua, ws.phi_guess, ws.node, ws.force, ws.rotor)
+                       ua_x, a_prev, dt_ua, ws.phi_guess, ws.node, ws.force, ws.rotor)
         del g
         bload = w.blade_loads
         bload.position[:] = bl.position
@@ -583,6 +592,17 @@ class AeroModule(Module):
     def update_states(self, t, dt, u_of_t, p, x, w):
         xd = x.xd
         if p.ua_mode == UA_NONE or not xd.ready:
+            return x
+        if p.ua_mode == UA_BL:
+            # AeroDyn's discrete update: one step from the states' time to the last committed inputs
+            dt_bl = xd.t_now - xd.ua[0, 0, K_TIME]
+            if dt_bl > 1e-9:
+                pp = p.setup.model.polars
+                ws = w.ws
+                ua_step_all(p.ua_mode, dt_bl, xd.ua, xd.alpha_prev, xd.alpha_now, xd.U_prev, xd.U_now, ws.chord,
+                            ws.af_idx, xd.re_now, pp.alpha, pp.cl, pp.cd, pp.cm, pp.sep, pp.tab_off, pp.af_off,
+                            pp.logre, pp.ua, w.ua_wk)
+                xd.ua[..., K_TIME] = xd.t_now
             return x
         h = xd.t_now - xd.t_prev
         f = dt / h if h > 0 else 0.0
@@ -619,6 +639,7 @@ class AeroModule(Module):
                 ws = w.ws
                 ua_init_all(p.ua_mode, xd.ua, xd.alpha_now, xd.U_now, ws.chord, ws.af_idx, xd.re_now, pp.alpha,
                             pp.cl, pp.cd, pp.cm, pp.sep, pp.tab_off, pp.af_off, pp.logre, pp.ua)
+                xd.ua[..., K_TIME] = t
             xd.ready = True
         return x
 

@@ -21,11 +21,18 @@ Models (AeroDyn UA_Mod numbers):
   cl = x4 cl_alpha (alpha - alpha0) + (1 - x4) cl_fs(alpha) + dcl(alpha)
   = cl_st(alpha) + (x4 - f_st(alpha)) (cl_alpha (alpha - alpha0) - cl_fs(alpha)), cd, cm static.
 
+* ``UA_BL = 13``  AeroDyn's Beddoes-Leishman UA_Mod 3 (Minnema/Pierce, FLookup) with its
+  dynamics: the discrete-time model of :mod:`.beddoes_leishman` (Kelvin chain with Mach
+  correction, filtered alpha and pitch rate, Wagner lag X1/X2, impulsive terms, leading-edge
+  pressure lag, separation-point lag, vortex lift with leading-edge separation, AeroDyn's Cm).
+  Its states are discrete (UA_NX values per node), advanced once per committed step; outputs
+  at an intermediate time are one step of the recursion of the elapsed length (x[K_STEP]).
+
 * ``UA_BL_QS = 3`` / ``UA_BL_QS_GONZALEZ = 2``  the Beddoes-Leishman models of AeroDyn
   (Minnema/Pierce, Gonzalez) reduced to their **steady-state limit** (no states): cl, cd from
   :mod:`.bl_steady_state` (the polar with the normal force capped at the file's C_nalpha line
-  where the Kirchhoff inversion saturates), cm static. Their dynamics (Kelvin chain, leading-edge
-  separation, vortex lift) are NOT modelled: use HGM or Oye for dynamic stall.
+  where the Kirchhoff inversion saturates; no Mach correction), cm static (deck ``bl_steady``;
+  the file's UA_Mod 2 runs as this, UA_Mod 3 as ``UA_BL``).
 
 dcl = cl_st - [f_st cl_alpha (alpha - alpha0) + (1 - f_st) cl_fs] (evaluated with the
 interpolated f_st, cl_fs) is the part of the static polar the Kirchhoff decomposition cannot
@@ -35,7 +42,7 @@ is zero on a polar that obeys the decomposition. Airfoils without lift (cylinder
 C_nalpha = 0 in the file get no UA (static polar).
 
 alpha is the angle of attack at the 3/4-chord point [rad], U the relative speed [m/s].
-States are stored as x[..., 4] (Oye uses only x[..., 3]). Integration over a step: classical
+States are stored as x[..., UA_NX]; HGM uses x[..., 0:4], Oye only x[..., 3], B-L all. Integration over a step: classical
 RK4 with alpha, U linear in time over the step (alpha', U' constant), sub-stepped to the
 smallest model time constant (stable for any dt); x4 clipped to [0, 1].
 Below ``U_MIN`` the states are frozen and outputs fall back to the static polar.
@@ -46,8 +53,9 @@ Public API
 - ``ua_coefs(mode, x, alpha, alpha_dot, U, chord, iaf, re, *pp...) -> (cl, cd, cm)``
 - ``ua_deriv(mode, x, alpha, alpha_dot, U, U_dot, chord, iaf, re, *pp..., dx)``
 - ``ua_step(mode, dt, x, alpha_a, alpha_b, U_a, U_b, chord, iaf, re, *pp..., wk)`` in place RK4
-- ``ua_step_all(mode, dt, x(nb,nn,4), alpha_old, alpha_new, U_old, U_new, chord, af_idx, re,
-  pp..., wk)`` in place over all nodes (wk: (5, 4) scratch).
+- ``ua_step_all(mode, dt, x(nb,nn,UA_NX), alpha_old, alpha_new, U_old, U_new, chord, af_idx, re,
+  pp..., wk)`` in place over all nodes (wk: (5, 4) scratch). For UA_BL one discrete step of
+  size dt to the inputs alpha_new, U_new (alpha_old, U_old unused: the states hold them).
 ``pp...`` is ``(alpha, cl, cd, cm, sep, tab_off, af_off, logre, ua)`` of a PackedPolars.
 """
 
@@ -59,6 +67,7 @@ import numba
 import numpy as np
 
 from .airfoil import UA_INDEX, polar_eval, polar_eval_bl, polar_eval_ua
+from .beddoes_leishman import UA_NX, bl_coefs, bl_init, bl_step
 from .bl_steady_state import UA_BL_GONZALEZ, UA_BL_MINNEMA_PIERCE
 
 UA_NONE = 0
@@ -67,6 +76,7 @@ UA_OYE = 6
 # B-L Gonzalez / Minnema-Pierce (AeroDyn UA_Mod 2 / 3): their steady-state limit only
 UA_BL_QS_GONZALEZ = UA_BL_GONZALEZ
 UA_BL_QS = UA_BL_MINNEMA_PIERCE
+UA_BL = 13  # B-L Minnema/Pierce (AeroDyn UA_Mod 3) with its dynamics
 U_MIN = 1.0  # m/s, below this UA states are frozen
 
 _IA0 = UA_INDEX["alpha0"]
@@ -80,22 +90,27 @@ _ITP = UA_INDEX["T_p"]
 _ICD0 = UA_INDEX["Cd0"]
 _ICUT = UA_INDEX["UACutout"]
 
-__all__ = ["UA_NONE", "UA_HGM", "UA_OYE", "UA_BL_QS", "UA_BL_QS_GONZALEZ", "is_stateful", "ua_mode_from_file", "ua_init", "ua_coefs", "ua_deriv", "ua_step",
+__all__ = ["UA_NONE", "UA_HGM", "UA_OYE", "UA_BL", "UA_BL_QS", "UA_BL_QS_GONZALEZ", "UA_NX", "is_stateful",
+           "has_states", "ua_mode_from_file", "ua_init", "ua_coefs", "ua_deriv", "ua_step",
            "ua_step_all", "ua_init_all"]
 
 
 def ua_mode_from_file(ua_mod: int) -> int:
-    """openfloat UA mode for an AeroDyn UA_Mod: 0 none, 2/3 B-L steady-state limit, 4 HGM, 5 HGM
-    (its vortex-lift extension not modelled), 6 Oye; 7 (Boeing-Vertol) and unknown values have no
-    model here: static polars. Every substitution is reported with a warning."""
+    """openfloat UA mode for an AeroDyn UA_Mod: 0 none, 2 B-L Gonzalez steady-state limit,
+    3 B-L Minnema/Pierce (dynamic, UA_BL), 4 HGM, 5 HGM (its vortex-lift extension not modelled),
+    6 Oye; 7 (Boeing-Vertol) and unknown values have no model here: static polars. Every
+    substitution is reported with a warning."""
     import warnings
 
     if ua_mod in (UA_NONE, UA_HGM, UA_OYE):
         return ua_mod
-    if ua_mod in (UA_BL_QS, UA_BL_QS_GONZALEZ):
-        warnings.warn(f"aero: AeroDyn UA_Mod = {ua_mod} (Beddoes-Leishman) is modelled by its steady-state "
-                      "limit (bl_steady_state: the file's C_nalpha caps the attached-flow normal force); its "
-                      "dynamics are not: use unsteady: hgm or oye for dynamic stall", stacklevel=3)
+    if ua_mod == UA_BL_MINNEMA_PIERCE:
+        return UA_BL
+    if ua_mod == UA_BL_QS_GONZALEZ:
+        warnings.warn(f"aero: AeroDyn UA_Mod = {ua_mod} (Beddoes-Leishman, Gonzalez) is modelled by its "
+                      "steady-state limit (bl_steady_state: the file's C_nalpha caps the attached-flow normal "
+                      "force); its dynamics are not: use unsteady: bl (UA_Mod 3), hgm or oye for dynamic "
+                      "stall", stacklevel=3)
         return ua_mod
     if ua_mod == 5:
         warnings.warn("aero: AeroDyn UA_Mod = 5 (HGM with vortex lift) runs as HGM (UA_Mod 4) without the "
@@ -108,8 +123,16 @@ def ua_mode_from_file(ua_mod: int) -> int:
 
 @numba.njit(cache=True)
 def is_stateful(mode):
-    """True for the models with states (HGM, Oye); the quasi-steady B-L modes have none."""
+    """True for the models whose outputs need initialised states (HGM, Oye). The B-L modes give
+    their steady state without states (UA_BL: while its states are not initialised, e.g. in the
+    steady solver or before the first committed step)."""
     return mode == UA_HGM or mode == UA_OYE
+
+
+@numba.njit(cache=True)
+def has_states(mode):
+    """True for the models with states to advance (HGM, Oye, B-L dynamic)."""
+    return mode == UA_HGM or mode == UA_OYE or mode == UA_BL
 
 
 @numba.njit(cache=True)
@@ -136,6 +159,9 @@ def ua_init(mode, alpha, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, ta
 @numba.njit(cache=True)
 def ua_coefs(mode, x, alpha, alpha_dot, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off, logre, p_ua):
     """Unsteady (cl, cd, cm) from the states x and the current inputs (direct feedthrough)."""
+    if mode == UA_BL:
+        return bl_coefs(x, alpha, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off,
+                        logre, p_ua)
     cl_s, cd_s, cm_s = polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha,
                                   re)
     if mode == UA_BL_QS or mode == UA_BL_QS_GONZALEZ:
@@ -234,8 +260,13 @@ def ua_step(mode, dt, x, alpha_a, alpha_b, U_a, U_b, chord, iaf, re, p_alpha, p_
 
     The step is split into n sub-steps of at most the smallest time constant of the model
     (T_u min(1/b1, 1/b2, T_p, T_f0)), so the explicit scheme stays stable and accurate for
-    any dt. wk: preallocated (5, 4) scratch array.
+    any dt. wk: preallocated (5, 4) scratch array. UA_BL: one discrete step of size dt to the
+    inputs (alpha_b, U_b) (:func:`.beddoes_leishman.bl_step`).
     """
+    if mode == UA_BL:
+        bl_step(dt, x, alpha_b, U_b, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off,
+                logre, p_ua)
+        return
     if not is_stateful(mode) or dt <= 0.0 or min(U_a, U_b) < U_MIN:
         return
     ad = (alpha_b - alpha_a) / dt
@@ -262,7 +293,7 @@ def ua_step(mode, dt, x, alpha_a, alpha_b, U_a, U_b, chord, iaf, re, p_alpha, p_
 @numba.njit(cache=True)
 def ua_step_all(mode, dt, x, alpha_old, alpha_new, U_old, U_new, chord, af_idx, re, p_alpha,
                 p_cl, p_cd, p_cm, p_sep, tab_off, af_off, logre, p_ua, wk):
-    """ua_step over all nodes: x (nb, nn, 4); alpha/U/chord/re (nb, nn); af_idx (nb, nn);
+    """ua_step over all nodes: x (nb, nn, UA_NX); alpha/U/chord/re (nb, nn); af_idx (nb, nn);
     wk (5, 4) scratch."""
     nb, nn = alpha_old.shape
     for b in range(nb):
@@ -275,10 +306,14 @@ def ua_step_all(mode, dt, x, alpha_old, alpha_new, U_old, U_new, chord, af_idx, 
 @numba.njit(cache=True)
 def ua_init_all(mode, x, alpha, U, chord, af_idx, re, p_alpha, p_cl, p_cd, p_cm, p_sep,
                 tab_off, af_off, logre, p_ua):
-    """Steady UA states for all nodes (x (nb, nn, 4) filled in place)."""
+    """Steady UA states for all nodes (x (nb, nn, UA_NX) filled in place; HGM/Oye use [:4])."""
     nb, nn = alpha.shape
     for b in range(nb):
         for i in range(nn):
-            x[b, i, :] = ua_init(mode, alpha[b, i], U[b, i], chord[b, i], af_idx[b, i],
+            if mode == UA_BL:
+                bl_init(x[b, i], alpha[b, i], U[b, i], af_idx[b, i], re[b, i], p_alpha, p_cl, p_cd, p_cm,
+                        p_sep, tab_off, af_off, logre, p_ua)
+                continue
+            x[b, i, :4] = ua_init(mode, alpha[b, i], U[b, i], chord[b, i], af_idx[b, i],
                                  re[b, i], p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off,
                                  af_off, logre, p_ua)
