@@ -51,7 +51,7 @@ BEM = {
                                   "Beddoes-Leishman UA_Mod 3 (bl: Minnema/Pierce, FLookup, discrete states), its "
                                   "steady-state limit without Mach correction (bl_steady: C_nalpha caps the "
                                   "attached normal force; no dynamics), or the file's UA_Mod (2 -> B-L steady "
-                                  "state, 3 -> bl, 4 HGM, 5 HGM without vortex lift, 6 Oye)"),
+                                  "state, 3 -> bl_steady, 4 HGM, 5 HGM without vortex lift, 6 Oye)"),
     "tower_influence": Field("choice", choices=("none", "potential", "potential_bak", "file"), default="file",
                              description="tower dam on the rotor inflow (AeroDyn TwrPotent 0/1/2)"),
     "tower_drag": Field("bool", default=None, description="aerodynamic drag loads on the tower (default: TwrAero)"),
