@@ -3,7 +3,9 @@
 Location: ``$OPENFLOAT_CACHE/hydro`` if set, else ``~/.cache/openfloat/hydro``. One ``<key>.npz`` per
 hull, where key = :meth:`openfloat.modules.hydro.capytaine_solver.HullSpec.key` (a SHA-256 of the
 parts, the mesh-file content, panel size, frequencies, headings, lid, rho, g, depth, reference point
-and the Capytaine version). Files are written atomically (temporary file + rename), so concurrent
+and the Capytaine version; format 5 adds the Kochin functions of the far-field mean drift, so entries
+written before (format <= 4, no Kochin functions) have other keys and are recomputed, not extended).
+Files are written atomically (temporary file + rename), so concurrent
 runs never read a half-written entry. An unreadable entry is treated as a miss and recomputed.
 """
 
@@ -19,6 +21,8 @@ import numpy as np
 __all__ = ["cache_dir", "load", "store", "cached_hull_coefficients"]
 
 _ARRAYS = ("omega", "A", "B", "A_inf", "C_hst", "omega_exc", "headings", "X")
+# KochinTable fields, stored as "kochin_<field>"
+_KOCHIN = ("omega", "k", "depth", "headings", "theta", "H_diff", "H_rad")
 
 
 def cache_dir() -> Path:
@@ -37,6 +41,9 @@ def store(key: str, coeffs) -> Path:
     d.mkdir(parents=True, exist_ok=True)
     w = coeffs.wamit
     arrays = {name: getattr(w, name) for name in _ARRAYS if getattr(w, name) is not None}
+    kt = getattr(coeffs, "kochin", None)
+    if kt is not None:
+        arrays.update({f"kochin_{name}": getattr(kt, name) for name in _KOCHIN})
     meta = {"rho": w.rho, "g": w.g, "ulen": w.ulen, "volume": coeffs.volume, "cob": list(map(float, coeffs.cob)),
             "waterplane_area": coeffs.waterplane_area, "info": coeffs.info}
     fd, tmp = tempfile.mkstemp(dir=d, suffix=".npz.tmp")
@@ -51,6 +58,7 @@ def load(key: str):
     """The cached HullCoefficients for key, or None (miss or unreadable entry)."""
     from openfloat.io.wamit import WamitData
     from openfloat.modules.hydro.capytaine_solver import HullCoefficients
+    from openfloat.modules.hydro.drift_farfield import KochinTable
 
     p = _path(key)
     if not p.is_file():
@@ -59,11 +67,13 @@ def load(key: str):
         with np.load(p, allow_pickle=False) as z:
             meta = json.loads(str(z["meta"]))
             arrays = {name: z[name] for name in _ARRAYS if name in z.files}
+            kochin = KochinTable(**{name: z[f"kochin_{name}"] for name in _KOCHIN}) \
+                if all(f"kochin_{name}" in z.files for name in _KOCHIN) else None
     except Exception:
         return None
     w = WamitData(rho=meta["rho"], g=meta["g"], ulen=meta["ulen"], **arrays)
     w.files["cache"] = str(p)
-    return HullCoefficients(w, meta["volume"], np.asarray(meta["cob"]), meta["waterplane_area"], meta["info"])
+    return HullCoefficients(w, meta["volume"], np.asarray(meta["cob"]), meta["waterplane_area"], meta["info"], kochin)
 
 
 def cached_hull_coefficients(spec, *, use_cache: bool = True, n_jobs: int = 1):

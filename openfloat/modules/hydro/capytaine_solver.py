@@ -87,7 +87,8 @@ class HullSpec:
         d["mesh_file"] = None  # the content hash identifies the mesh, not its path
         d["parts"] = [asdict(p) for p in self.parts]
         d["water_depth"] = "inf" if not math.isfinite(self.water_depth) else self.water_depth
-        d["format"] = 4   # 4: coplanar-overlap removal, deep-water frequencies in infinite depth, symmetric grid
+        d["format"] = 5   # 4: coplanar-overlap removal, deep-water frequencies in infinite depth, symmetric grid;
+        #                   5: + Kochin functions (far-field mean drift) in the entry
         try:
             import importlib.metadata as md
 
@@ -107,6 +108,7 @@ class HullCoefficients:
     cob: np.ndarray               # centre of buoyancy (3,) [m]
     waterplane_area: float        # [m^2]
     info: dict = field(default_factory=dict)   # mesh size, frequencies, lid, run time, cache
+    kochin: object = None         # drift_farfield.KochinTable (far-field mean drift), or None
 
 
 def hull_from_config(hull: dict, *, rho: float, g: float, water_depth: float, reference_point=(0.0, 0.0, 0.0),
@@ -431,6 +433,15 @@ def _solve_hull(spec, n_jobs, cpt, xr, WamitData, t0):
     omegas = np.asarray(spec.omegas, float)
     heads = np.asarray(spec.headings, float)
     solver = cpt.BEMSolver()
+    from openfloat.modules.hydro.drift_farfield import KochinTable, n_theta_for
+    from openfloat.modules.hydro.waves import wave_number
+
+    # Kochin functions on a uniform periodic theta grid resolving the body's extent (far-field drift)
+    allv = np.vstack([mesh.vertices] + ([lid.vertices] if lid is not None else []))
+    r_max = float(np.hypot(allv[:, 0], allv[:, 1]).max())
+    k_all = np.asarray(wave_number(omegas, depth if math.isfinite(depth) else math.inf, spec.g), float)
+    n_t = n_theta_for(float(k_all.max()), r_max)
+    theta = 2.0 * np.pi * np.arange(n_t) / n_t
     # frequencies with k h >= DEEP_KH (deep-water k) are solved with the infinite-depth Green function:
     # tanh(k h) > 0.9993 there, the finite-depth result differs by less than the mesh error and the
     # finite-depth Green function costs 2-3x more per panel pair
@@ -438,7 +449,7 @@ def _solve_hull(spec, n_jobs, cpt, xr, WamitData, t0):
     order = dofs
 
     def solve(om, h):
-        common = {"radiating_dof": dofs, "water_depth": [h], "rho": [spec.rho], "g": [spec.g]}
+        common = {"radiating_dof": dofs, "water_depth": [h], "rho": [spec.rho], "g": [spec.g], "theta": theta}
         return solver.fill_dataset(xr.Dataset(coords={"omega": om, "wave_direction": heads, **common}), body,
                                    n_jobs=n_jobs, progress_bar=False)
 
@@ -448,10 +459,20 @@ def _solve_hull(spec, n_jobs, cpt, xr, WamitData, t0):
     A = np.empty((omegas.size, 6, 6))
     B = np.empty((omegas.size, 6, 6))
     X = np.empty((omegas.size, heads.size, 6), complex)
+    H_diff = np.empty((omegas.size, heads.size, n_t), complex)
+    H_rad = np.empty((omegas.size, 6, n_t), complex)
+    k_used = np.empty(omegas.size)
+    d_used = np.empty(omegas.size)
     for sel, h in ((~deep, depth), (deep, np.inf)):
         if not sel.any():
             continue
         ds = solve(omegas[sel], h)
+        H_rad[sel] = np.asarray(ds["kochin_radiation"].sel(radiating_dof=order)
+                                .transpose("omega", "radiating_dof", "theta").values, complex)
+        H_diff[sel] = np.asarray(ds["kochin_diffraction"].transpose("omega", "wave_direction", "theta").values,
+                                 complex)
+        k_used[sel] = np.asarray(ds["wavenumber"].values, float).reshape(-1)
+        d_used[sel] = h
         A[sel] = mat(ds["added_mass"])
         B[sel] = mat(ds["radiation_damping"])
         X[sel] = np.conj(np.asarray(ds["excitation_force"].sel(influenced_dof=order)
@@ -485,4 +506,7 @@ def _solve_hull(spec, n_jobs, cpt, xr, WamitData, t0):
             "water_depth_m": spec.water_depth if math.isfinite(spec.water_depth) else "inf",
             "n_omega_infinite_depth": int(deep.sum()),
             "run_time_s": run_time, "capytaine_version": cpt.__version__, "key": spec.key()}
-    return HullCoefficients(data, hs["volume"], hs["cob"], hs["waterplane_area"], info)
+    info["kochin_n_theta"] = int(n_t)
+    kochin = KochinTable(omega=omegas.copy(), k=k_used, depth=d_used, headings=heads.copy(), theta=theta,
+                         H_diff=H_diff, H_rad=H_rad)
+    return HullCoefficients(data, hs["volume"], hs["cob"], hs["waterplane_area"], info, kochin)

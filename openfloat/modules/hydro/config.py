@@ -185,6 +185,19 @@ DRIFT = {
     "method": Field("choice", choices=("none", "newman", "newman_geometric", "mean"), default="none",
                     description="second-order drift: Newman slow drift (arithmetic or geometric mean QTF) or mean only"),
     "file_ext": Field("str", default=".12d", description="WAMIT drift file next to the WAMIT root (.12d, .8, .9)"),
+    "motion": Field("choice", choices=("free", "fixed"), default="free",
+                    description="Capytaine hull (far-field drift from its Kochin functions): body motion in the drift, "
+                                "'free' = the floating body's RAOs from the hull's A, B, X and restoring with mass_matrix, "
+                                "stiffness, damping and hydro.additional (the .12d convention), 'fixed' = diffraction only"),
+    "mass_matrix": Field("matrix", "kg, kg m, kg m^2", shape=(6, 6), default=None,
+                         description="rigid-body mass matrix of the whole floating system about the reference point "
+                                     "(motion: free, Capytaine hull); its centre of mass also gives the weight restoring"),
+    "stiffness": Field("matrix", "N/m, N/rad, N m/m, N m/rad", shape=(6, 6), default=ZERO6,
+                       description="linearized mooring / tendon stiffness about the mean position used in the drift RAOs "
+                                   "(motion: free; hydrostatics and hydro.additional.linear_stiffness are added)"),
+    "damping": Field("matrix", "N/(m/s), N m/(rad/s)", shape=(6, 6), default=ZERO6,
+                     description="extra linear damping in the drift RAOs (motion: free; radiation damping and "
+                                 "hydro.additional.linear_damping are added)"),
 }
 
 SCHEMA = {

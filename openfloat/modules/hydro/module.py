@@ -126,7 +126,7 @@ class HydroModule(Module):
         sea = build_sea_state(env.get("sea_state"), depth=depth, g=g, t_max=context.t_max,
                               where={"file": file, "lines": lines})
         info: dict = {}
-        wamit, hull_volume, hull_cob = self._potential_flow_data(config, context, rest, info, err)
+        wamit, hull_volume, hull_cob, kochin = self._potential_flow_data(config, context, rest, info, err)
         needs_wamit = (config["hydrostatics"] == "wamit" or config["added_mass"] == "wamit_infinite"
                        or config["radiation"]["method"] != "none"
                        or (config["excitation"] == "potential_flow" and sea.waves.n > 0))
@@ -206,18 +206,22 @@ class HydroModule(Module):
         drift = (False, _EMPTY1, _EMPTY1, _EMPTY1, _EMPTY1, _EMPTY1, _EMPTY2, _EMPTY2)
         dm = config["drift"]["method"]
         if dm != "none" and w.n > 0:
-            if wamit is None or wamit.drift is None:
-                raise err("hydro.drift.method", "drift needs WAMIT mean-drift coefficients next to the WAMIT root", dm,
-                          f"a {config['drift']['file_ext']} file (Capytaine hulls have no drift coefficients yet)")
+            if kochin is not None:
+                d_omega, d_heads, d_tab = self._capytaine_drift(config, wamit, kochin, C, add, rest, rho, g, info, err)
+            elif wamit is None or wamit.drift is None:
+                raise err("hydro.drift.method", "drift needs WAMIT mean-drift coefficients next to the WAMIT root "
+                          "or a Capytaine hull (hydro.hull)", dm, f"a {config['drift']['file_ext']} file")
+            else:
+                d_omega, d_heads, d_tab = wamit.omega_drift, wamit.headings_drift, wamit.drift[:, :, :6]
             if dm == "mean":
                 from openfloat.modules.hydro.drift import mean_drift
 
-                F0 = F0 + mean_drift(wamit.omega_drift, wamit.headings_drift, wamit.drift[:, :, :6], omega=w.omega,
-                                     amplitude=w.amplitude, heading=w.heading)
+                F0 = F0 + mean_drift(d_omega, d_heads, d_tab, omega=w.omega, amplitude=w.amplitude,
+                                     heading=w.heading)
             else:
                 from openfloat.modules.hydro.drift import NewmanDrift
 
-                nd = NewmanDrift.from_components(wamit.omega_drift, wamit.headings_drift, wamit.drift[:, :, :6],
+                nd = NewmanDrift.from_components(d_omega, d_heads, d_tab,
                                                  omega=w.omega, amplitude=w.amplitude, phase=w.phase,
                                                  heading=w.heading, wavenumber=w.k,
                                                  method="geometric" if dm == "newman_geometric" else "arithmetic")
@@ -285,7 +289,7 @@ class HydroModule(Module):
                 raise err("hydro.wamit", f"cannot use the WAMIT data: {exc}", config["wamit"],
                           "the root name of readable WAMIT .1/.3/.hst files") from None
             info["potential_flow"] = "wamit"
-            return wamit, None, None
+            return wamit, None, None, None
         if config["hull"] is not None:
             from openfloat.io.hydro_cache import cached_hull_coefficients
             from openfloat.modules.hydro.capytaine_solver import hull_from_config
@@ -296,8 +300,34 @@ class HydroModule(Module):
             coeffs, hit = cached_hull_coefficients(spec, use_cache=config["hull"]["cache"])
             info["potential_flow"] = "capytaine"
             info["capytaine"] = coeffs.info
-            return coeffs.wamit, coeffs.volume, coeffs.cob
-        return None, None, None
+            return coeffs.wamit, coeffs.volume, coeffs.cob, coeffs.kochin
+        return None, None, None, None
+
+    @staticmethod
+    def _capytaine_drift(config, wamit, kochin, C_hst, add, rest, rho, g, info, err):
+        """(omega, headings, D (n_w, n_b, 6)) far-field mean drift of a Capytaine hull (drift_farfield.py),
+        the body fixed or moving with its RAOs from the same coefficients and the deck's mass and stiffness."""
+        from openfloat.modules.hydro.drift_farfield import drift_from_kochin, gravity_stiffness, motion_raos
+
+        dc = config["drift"]
+        xi = None
+        if dc["motion"] == "free":
+            M = dc["mass_matrix"]
+            if M is None:
+                raise err("hydro.drift.mass_matrix", "the far-field drift of a freely floating Capytaine hull needs "
+                          "the body's mass matrix (or hydro.drift.motion: fixed)", None,
+                          "a 6x6 rigid-body mass matrix about the reference point [kg, kg m, kg m^2]")
+            M = np.asarray(M, float)
+            K = np.asarray(C_hst, float) + gravity_stiffness(M, g) + add["linear_stiffness"] + dc["stiffness"]
+            if not np.allclose(kochin.omega, wamit.omega) or not np.allclose(kochin.headings, wamit.headings):
+                raise err("hydro.hull", "the hull's Kochin functions and coefficients have different frequencies")
+            xi = motion_raos(wamit.omega, wamit.A[:, :6, :6], wamit.B[:, :6, :6], np.conj(wamit.X[:, :, :6]), M, K,
+                             np.asarray(add["linear_damping"], float) + dc["damping"])
+        D = drift_from_kochin(kochin, rho=rho, g=g, xi=xi, reference_point=rest[:2])
+        info["drift"] = {"source": "capytaine far-field momentum (Maruo/Newman) from Kochin functions",
+                         "motion": dc["motion"], "dofs": "surge, sway, yaw (heave, roll, pitch: 0)",
+                         "n_theta": int(kochin.theta.size)}
+        return kochin.omega, kochin.headings, D
 
     # ------------------------------------------------------------------------------ verbs
     def calc_output(self, t, u, p, x, w):
