@@ -179,6 +179,15 @@ class MorisonLoads:
     element_wet: np.ndarray
 
 
+@numba.njit(cache=True, inline="always")
+def pose_point(body, p0, p1, p2):
+    """Position of the body-frame point (p0, p1, p2) for the pose ``body`` (rows 0-2: rotation
+    matrix, row 3: origin): x = origin + R p."""
+    return (body[3, 0] + body[0, 0] * p0 + body[0, 1] * p1 + body[0, 2] * p2,
+            body[3, 1] + body[1, 0] * p0 + body[1, 1] * p1 + body[1, 2] * p2,
+            body[3, 2] + body[2, 0] * p0 + body[2, 1] * p1 + body[2, 2] * p2)
+
+
 # ----------------------------------------------------------------------------- kernels
 # ---- packed layouts (columns) --------------------------------------------------------------------
 # geo_el  (ne, 12): pos_body 0:3, axis_body 3:6, length 6, diameter 7, cd 8, ca 9, cp 10, flags 11
@@ -223,9 +232,7 @@ def morison_kinematics_kernel(body, wave_tab, depth, g, rho, t, stretching, cur,
         a0 = geo_el[i, 3]
         a1 = geo_el[i, 4]
         a2 = geo_el[i, 5]
-        cx = body[3, 0] + body[0, 0] * p0 + body[0, 1] * p1 + body[0, 2] * p2
-        cy = body[3, 1] + body[1, 0] * p0 + body[1, 1] * p1 + body[1, 2] * p2
-        cz = body[3, 2] + body[2, 0] * p0 + body[2, 1] * p1 + body[2, 2] * p2
+        cx, cy, cz = pose_point(body, p0, p1, p2)
         ex = body[0, 0] * a0 + body[0, 1] * a1 + body[0, 2] * a2
         ey = body[1, 0] * a0 + body[1, 1] * a1 + body[1, 2] * a2
         ez = body[2, 0] * a0 + body[2, 1] * a1 + body[2, 2] * a2
@@ -278,9 +285,7 @@ def morison_kinematics_kernel(body, wave_tab, depth, g, rho, t, stretching, cur,
         p0 = geo_end[j, 0]
         p1 = geo_end[j, 1]
         p2 = geo_end[j, 2]
-        x = body[3, 0] + body[0, 0] * p0 + body[0, 1] * p1 + body[0, 2] * p2
-        y = body[3, 1] + body[1, 0] * p0 + body[1, 1] * p1 + body[1, 2] * p2
-        z = body[3, 2] + body[2, 0] * p0 + body[2, 1] * p1 + body[2, 2] * p2
+        x, y, z = pose_point(body, p0, p1, p2)
         st_end[j, 0] = x
         st_end[j, 1] = y
         st_end[j, 2] = z

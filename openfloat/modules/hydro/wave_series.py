@@ -51,7 +51,7 @@ from openfloat.core.errors import DeckError
 
 from .current import current_point
 from .excitation import excitation_time_series
-from .morison import morison_kinematics_kernel
+from .morison import morison_kinematics_kernel, pose_point
 from .waves import elevation_kernel
 
 __all__ = ["WaveSeries", "build_wave_series", "series_kinematics", "series_interp_row", "series_bytes"]
@@ -474,9 +474,7 @@ def series_kinematics(t, dt, wrap, order, kin_body, geo_el, geo_end, ser_el, ser
         p0 = geo_el[i, 0]
         p1 = geo_el[i, 1]
         p2 = geo_el[i, 2]
-        cx = kin_body[3, 0] + kin_body[0, 0] * p0 + kin_body[0, 1] * p1 + kin_body[0, 2] * p2
-        cy = kin_body[3, 1] + kin_body[1, 0] * p0 + kin_body[1, 1] * p1 + kin_body[1, 2] * p2
-        cz = kin_body[3, 2] + kin_body[2, 0] * p0 + kin_body[2, 1] * p1 + kin_body[2, 2] * p2
+        cx, cy, cz = pose_point(kin_body, p0, p1, p2)
         frac = (w0 * ser_el[i0, i, 0] + w1 * ser_el[i1, i, 0] + w2 * ser_el[i2, i, 0]
                 + w3 * ser_el[i3, i, 0])
         if frac > 1.0:
@@ -514,8 +512,7 @@ def series_kinematics(t, dt, wrap, order, kin_body, geo_el, geo_end, ser_el, ser
         p0 = geo_end[j, 0]
         p1 = geo_end[j, 1]
         p2 = geo_end[j, 2]
-        for a in range(3):
-            st_end[j, a] = kin_body[3, a] + kin_body[a, 0] * p0 + kin_body[a, 1] * p1 + kin_body[a, 2] * p2
+        st_end[j, 0], st_end[j, 1], st_end[j, 2] = pose_point(kin_body, p0, p1, p2)
         wet = (w0 * ser_end[i0, j, 0] + w1 * ser_end[i1, j, 0] + w2 * ser_end[i2, j, 0]
                + w3 * ser_end[i3, j, 0])
         if wet <= 0.0:
