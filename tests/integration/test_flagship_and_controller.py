@@ -6,10 +6,11 @@ point of the flexible land-based NREL 5-MW with the built-in controller and with
    analytic pretension EA (L - L0) / L0 of the deck's geometry; the tendons stay taut (WindStar: minimum
    tension positive); the generator produces power. (Heave is not judged: the coarse test mesh changes
    the displaced volume, the deck's 3 m mesh keeps the heave within 1.1 cm over the first 4 s.)
-2. Region 3 (15 m/s, validation/nrel5mw_controller decks, start at the rigid-rotor algebraic point):
-   rotor speed and generator power within 2 % of the published OpenFAST sweep (12.1 rpm, 5000 kW),
-   blade pitch within 1 deg of its 9.817 deg (the full 0.5 deg comparison and the measured gaps are in
-   validation/nrel5mw_controller/README.md).
+2. Steady points of the issue's criterion (rotor speed and generator power within 2 %, pitch within
+   0.5 deg of the published OpenFAST sweep; validation/nrel5mw_controller decks, start at the
+   rigid-rotor algebraic point, short runs): region 3 at 15 m/s with both controllers, and region 2 at
+   8 m/s with the baseline controller (the published sweep's; ROSCO's region-2 law is another design).
+   The full sweep 5-25 m/s is validation/nrel5mw_controller/run_steady_curves.py (README there).
 """
 
 import math
@@ -46,27 +47,27 @@ def test_flagship_coarse_run_writes_outputs(tmp_path):
     assert np.all(np.isfinite(r.channel("TwrBsMyt")))
 
 
-def _published_15():
+def _published_row(wind):
     from openfloat.validate import published_file
     import yaml
     f = published_file()
     if not f.is_file():
         pytest.skip(f"published figures not found: {f}")
     ss = yaml.safe_load(f.read_text())["nrel5mw_land"]["steady_state"]
-    return dict(zip(ss["columns"], next(r for r in ss["rows"] if r[0] == 15)))
+    return dict(zip(ss["columns"], next(r for r in ss["rows"] if r[0] == wind)))
 
 
-@pytest.mark.parametrize("controller", ["baseline", "rosco"])
-def test_region3_steady_point(controller):
+@pytest.mark.parametrize("controller, wind", [("baseline", 15.0), ("rosco", 15.0), ("baseline", 8.0)])
+def test_steady_point_vs_published(controller, wind):
     import sys
     sys.path.insert(0, str(ROOT / "validation" / "nrel5mw_controller"))
     try:
         from run_steady_curves import run_point
     finally:
         sys.path.pop(0)
-    pub = _published_15()
-    res = run_point(controller, 15.0, t_max=30.0, ramp=5.0, avg=10.0)
+    pub = _published_row(wind)
+    res = run_point(controller, wind, t_max=30.0, ramp=5.0, avg=10.0)
     assert res["RotSpeed"] == pytest.approx(pub["rotor_rpm"], rel=0.02)
     assert res["GenPwr"] == pytest.approx(pub["gen_power_kw"], rel=0.02)
-    assert abs(res["BldPitch1"] - pub["pitch_deg"]) < 1.0
+    assert abs(res["BldPitch1"] - pub["pitch_deg"]) < 0.5
     assert math.isfinite(res["OoPDefl1"]) and res["OoPDefl1"] > 0.0      # blades flex downwind
