@@ -188,6 +188,14 @@ def pose_point(body, p0, p1, p2):
             body[3, 2] + body[2, 0] * p0 + body[2, 1] * p1 + body[2, 2] * p2)
 
 
+@numba.njit(cache=True, inline="always")
+def pose_vector(body, a0, a1, a2):
+    """Body-frame vector (a0, a1, a2) in the global frame for the pose ``body``: R a."""
+    return (body[0, 0] * a0 + body[0, 1] * a1 + body[0, 2] * a2,
+            body[1, 0] * a0 + body[1, 1] * a1 + body[1, 2] * a2,
+            body[2, 0] * a0 + body[2, 1] * a1 + body[2, 2] * a2)
+
+
 # ----------------------------------------------------------------------------- kernels
 # ---- packed layouts (columns) --------------------------------------------------------------------
 # geo_el  (ne, 12): pos_body 0:3, axis_body 3:6, length 6, diameter 7, cd 8, ca 9, cp 10, flags 11
@@ -233,9 +241,7 @@ def morison_kinematics_kernel(body, wave_tab, depth, g, rho, t, stretching, cur,
         a1 = geo_el[i, 4]
         a2 = geo_el[i, 5]
         cx, cy, cz = pose_point(body, p0, p1, p2)
-        ex = body[0, 0] * a0 + body[0, 1] * a1 + body[0, 2] * a2
-        ey = body[1, 0] * a0 + body[1, 1] * a1 + body[1, 2] * a2
-        ez = body[2, 0] * a0 + body[2, 1] * a1 + body[2, 2] * a2
+        ex, ey, ez = pose_vector(body, a0, a1, a2)
         if ez < 0.0:  # orient the axis upwards
             ex = -ex
             ey = -ey
@@ -493,9 +499,7 @@ def morison_loads_kernel(body, rho, g, geo_el, st_el, geo_end, st_end, geo_mem, 
         a0 = geo_el[i, 3]
         a1 = geo_el[i, 4]
         a2 = geo_el[i, 5]
-        ex = body[0, 0] * a0 + body[0, 1] * a1 + body[0, 2] * a2
-        ey = body[1, 0] * a0 + body[1, 1] * a1 + body[1, 2] * a2
-        ez = body[2, 0] * a0 + body[2, 1] * a1 + body[2, 2] * a2
+        ex, ey, ez = pose_vector(body, a0, a1, a2)
         rx = st_el[i, 0] - r0x
         ry = st_el[i, 1] - r0y
         rz = st_el[i, 2] - r0z
@@ -569,9 +573,7 @@ def morison_loads_kernel(body, rho, g, geo_el, st_el, geo_end, st_end, geo_mem, 
         a0 = geo_end[j, 3]
         a1 = geo_end[j, 4]
         a2 = geo_end[j, 5]
-        ex = body[0, 0] * a0 + body[0, 1] * a1 + body[0, 2] * a2
-        ey = body[1, 0] * a0 + body[1, 1] * a1 + body[1, 2] * a2
-        ez = body[2, 0] * a0 + body[2, 1] * a1 + body[2, 2] * a2
+        ex, ey, ez = pose_vector(body, a0, a1, a2)
         rx = st_end[j, 0] - r0x
         ry = st_end[j, 1] - r0y
         rz = st_end[j, 2] - r0z

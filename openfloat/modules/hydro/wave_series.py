@@ -51,7 +51,7 @@ from openfloat.core.errors import DeckError
 
 from .current import current_point
 from .excitation import excitation_time_series
-from .morison import morison_kinematics_kernel, pose_point
+from .morison import morison_kinematics_kernel, pose_point, pose_vector
 from .waves import elevation_kernel
 
 __all__ = ["WaveSeries", "build_wave_series", "series_kinematics", "series_interp_row", "series_bytes"]
@@ -490,9 +490,7 @@ def series_kinematics(t, dt, wrap, order, kin_body, geo_el, geo_end, ser_el, ser
             a0 = geo_el[i, 3]
             a1 = geo_el[i, 4]
             a2 = geo_el[i, 5]
-            ex = kin_body[0, 0] * a0 + kin_body[0, 1] * a1 + kin_body[0, 2] * a2
-            ey = kin_body[1, 0] * a0 + kin_body[1, 1] * a1 + kin_body[1, 2] * a2
-            ez = kin_body[2, 0] * a0 + kin_body[2, 1] * a1 + kin_body[2, 2] * a2
+            ex, ey, ez = pose_vector(kin_body, a0, a1, a2)
             if ez < 0.0:
                 ex = -ex
                 ey = -ey
