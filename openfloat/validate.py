@@ -53,7 +53,13 @@ def run_validation(names: list[str] | None = None, *, cases_dir: str | Path | No
             raise DeckError(f"no validation case '{name}'", file=str(root), expected="one of " + ", ".join(available))
         spec = yaml.safe_load((case / "checks.yaml").read_text())
         section = published[spec["published"]]
+        kinds = ("free_decay", "static_restoring", "modes")
         for chk in spec["checks"]:
+            kind = chk.get("kind", spec.get("kind", "free_decay"))   # a file-level kind is the default
+            if kind not in kinds:
+                raise DeckError("unknown check kind", file=str(case / "checks.yaml"), key="checks.kind",
+                                value=kind, expected=" | ".join(kinds))
+            chk = {**chk, "kind": kind}
             if chk.get("kind") == "static_restoring":
                 rows += static_restoring_rows(name, case, chk)
                 continue
@@ -170,7 +176,7 @@ def modes_row(name: str, case: Path, spec: dict, chk: dict, section: dict, pub_f
     key = str(deck.resolve())
     if key not in cache:
         cache[key] = modes(deck)
-    computed = float(find_mode(cache[key], chk["mode"])["frequency_hz"])
+    computed = float(find_mode(cache[key], chk["mode"], nth=int(chk.get("nth", 0)))["frequency_hz"])
     ref = _lookup(section, chk["reference"], pub_file)
     compare = chk.get("compare", "frequency_hz")
     if compare == "period_s":
