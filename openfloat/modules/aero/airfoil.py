@@ -16,7 +16,7 @@ Public API
 - :func:`polar_from_table(table) -> Polar` (from :class:`openfloat.io.aerodyn.AirfoilTable`)
 - :func:`pack_polars(airfoils) -> PackedPolars` where ``airfoils`` is a list of lists of Polar
 - :func:`polar_eval(pp, iaf, alpha, re) -> (cl, cd, cm)` numba, also callable from Python
-- :func:`polar_eval_ua` (f_st, cl_fs) and :func:`polar_eval_bl` (B-L steady-state cl, cd), numba
+- :func:`polar_eval_ua` (f_st, cl_fs) and :func:`polar_eval_bl` (B-L steady-state cl, cd; static cm), numba
 - :func:`blend_polars(p1, p2, w) -> Polar`
 """
 
@@ -335,12 +335,12 @@ def polar_eval_ua(p_alpha, p_sep, tab_off, af_off, logre, iaf, alpha, re):
 
 
 @numba.njit(cache=True)
-def polar_eval_bl(p_alpha, p_sep, tab_off, af_off, logre, iaf, alpha, re, row):
-    """(cl, cd) of the B-L steady state stored in rows ``row``, ``row + 1`` of p_sep."""
+def polar_eval_bl(p_alpha, p_sep, p_cm, tab_off, af_off, logre, iaf, alpha, re, row):
+    """(cl, cd, cm) of the B-L steady state: cl, cd stored in rows ``row``, ``row + 1`` of p_sep, cm
+    the static polar's (one table search for the three)."""
     a = _wrap(alpha)
     t0, t1, w = _table_weights(af_off, logre, iaf, re)
-    c, d, _ = _lookup3(p_alpha, p_sep[row], p_sep[row + 1], p_sep[row + 1], tab_off, t0, t1, w, a)
-    return c, d
+    return _lookup3(p_alpha, p_sep[row], p_sep[row + 1], p_cm, tab_off, t0, t1, w, a)
 
 
 def blend_polars(p1: Polar, p2: Polar, w: float) -> Polar:

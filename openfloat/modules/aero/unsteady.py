@@ -168,14 +168,13 @@ def ua_coefs(mode, x, alpha, alpha_dot, U, chord, iaf, re, p_alpha, p_cl, p_cd, 
     if mode == UA_BL:
         return bl_coefs(x, alpha, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off,
                         logre, p_ua)
+    if (mode == UA_BL_QS or mode == UA_BL_QS_GONZALEZ) and U >= U_MIN:
+        return polar_eval_bl(p_alpha, p_sep, p_cm, tab_off, af_off, logre, iaf, alpha, re,
+                             2 if mode == UA_BL_QS else 4)
     cl_s, cd_s, cm_s = polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha,
                                   re)
     if mode == UA_BL_QS or mode == UA_BL_QS_GONZALEZ:
-        if U < U_MIN:
-            return cl_s, cd_s, cm_s
-        row = 2 if mode == UA_BL_QS else 4
-        cl_b, cd_b = polar_eval_bl(p_alpha, p_sep, tab_off, af_off, logre, iaf, alpha, re, row)
-        return cl_b, cd_b, cm_s
+        return cl_s, cd_s, cm_s                    # below U_MIN: static polar
     t = _ua_row(af_off, iaf)
     a0 = p_ua[t, _IA0]
     if mode == UA_NONE or U < U_MIN or abs(alpha - a0) > p_ua[t, _ICUT]:
