@@ -10,27 +10,17 @@ from __future__ import annotations
 
 import math
 import sys
-import time
 
 import numpy as np
 
 from openfloat.io import rosco_data
+from timing import best_of
 from openfloat.io.aerodyn import read_aerodyn
 from openfloat.modules.aero.bem import (N_ALPHA, N_PHI, N_RE, N_W, PITT_PETERS, bem_rotor,
                                         default_options)
 from openfloat.modules.aero.rotor_geometry import rigid_rotor_nodes, shaft_axis
 from openfloat.modules.aero.steady import BemWorkspace, rotor_from_aerodyn
 from openfloat.modules.aero.unsteady import UA_HGM, ua_init_all, ua_step_all
-
-
-def _best_of(fn, n, repeat=5):
-    best = math.inf
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        for _ in range(n):
-            fn()
-        best = min(best, (time.perf_counter() - t0) / n)
-    return best
 
 
 def main() -> int:
@@ -80,12 +70,12 @@ def main() -> int:
                     pp.logre, pp.ua, wk)
 
     ua()
-    t_cold = _best_of(bem, 2000)
+    t_cold = best_of(bem, 2000)
     # time stepping: last step's phi as the starting bracket (wind changed by 1 %)
     ws.phi_guess[:] = ws.node[..., N_PHI]
     ws.wind[..., 0] = 1.01 * U
-    t_bem = _best_of(bem, 2000)
-    t_ua = _best_of(ua, 2000)
+    t_bem = best_of(bem, 2000)
+    t_ua = best_of(ua, 2000)
     print(f"openfloat BEM, 3 blades x {nn} nodes, HGM dynamic-stall outputs, cold: "
           f"{t_cold * 1e6:8.1f} us/call")
     print(f"openfloat BEM, same, warm start from the previous step's phi:      "
@@ -111,9 +101,9 @@ def main() -> int:
     cc = CCBlade(1.5 + bl.span[s], bl.chord[s], np.rad2deg(bl.twist[s]),
                  [LinAF(ad.airfoils[k].tables[0]) for k in bl.af_id[s]], 1.5, 63.0, B=3,
                  precone=2.5, tilt=0.0, shearExp=0.0, hubHt=90.0)
-    t_cc1 = _best_of(lambda: cc.evaluate([U], [rpm], [0.0]), 20, repeat=3)
-    t_cc3 = _best_of(lambda: [cc.distributedAeroLoads(U, rpm, 0.0, az)
-                              for az in (0.0, 120.0, 240.0)], 20, repeat=3)
+    t_cc1 = best_of(lambda: cc.evaluate([U], [rpm], [0.0]), 20, repeats=3)
+    t_cc3 = best_of(lambda: [cc.distributedAeroLoads(U, rpm, 0.0, az)
+                              for az in (0.0, 120.0, 240.0)], 20, repeats=3)
     print(f"CCBlade evaluate (1 blade x {nn} nodes, axisymmetric):     {t_cc1 * 1e6:8.1f} us/call"
           f"   ratio cold {t_cc1 / t_cold:6.1f}x  warm {t_cc1 / t_bem:6.1f}x")
     print(f"CCBlade distributedAeroLoads x 3 ({3 * nn} solves):         {t_cc3 * 1e6:8.1f} us/call"

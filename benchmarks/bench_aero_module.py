@@ -11,27 +11,17 @@ Run:  OMP_NUM_THREADS=1 python benchmarks/bench_aero_module.py   (needs the rosc
 from __future__ import annotations
 
 import math
-import time
 
 import numpy as np
 
 from openfloat.core.contract import Context
 from openfloat.core.mesh import MotionMesh
 from openfloat.io import rosco_data
+from timing import best_of
 from openfloat.modules.aero.module import AeroModule
 from openfloat.modules.aero.rotor_geometry import rigid_rotor_nodes
 
 CCBLADE_MS = 1.3
-
-
-def _best_of(fn, n, repeat=5):
-    best = math.inf
-    for _ in range(repeat):
-        t0 = time.perf_counter()
-        for _ in range(n):
-            fn()
-        best = min(best, (time.perf_counter() - t0) / n)
-    return best
 
 
 def main() -> int:
@@ -92,13 +82,13 @@ def main() -> int:
         cc = CCBlade(1.5 + bld.span[inner], bld.chord[inner], np.rad2deg(bld.twist[inner]),
                      [afs[k] for k in bld.af_id[inner]], 1.5, 1.5 + bld.span[-1], B=3, rho=1.225, mu=1.8e-5,
                      precone=0.0, tilt=0.0, yaw=0.0, shearExp=0.0, hubHt=90.0, nSector=1)
-        cc_t = _best_of(lambda: cc.evaluate([11.4], [12.1], [0.0]), 20, repeat=3)
+        cc_t = best_of(lambda: cc.evaluate([11.4], [12.1], [0.0]), 20, repeats=3)
     except Exception:   # wisdem is a test extra
         pass
     for _ in range(20):
         step()
-    t_step = _best_of(step, 300)
-    t_out = _best_of(out_only, 300)
+    t_step = best_of(step, 300)
+    t_out = best_of(out_only, 300)
     print(f"aero module, NREL 5-MW, 3 x 19 aero nodes (3 x 18 structural), HGM dynamic stall, tower dam + drag")
     print(f"  calc_output:                      {t_out * 1e6:8.1f} us")
     print(f"  step (update + output + commit):  {t_step * 1e6:8.1f} us")

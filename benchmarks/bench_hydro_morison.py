@@ -12,13 +12,13 @@ from __future__ import annotations
 
 import math
 import os
-import time
 
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
 
 from openfloat.modules.hydro import current, morison, spectra, waves  # noqa: E402
+from timing import best_of_us  # noqa: E402
 
 TARGET_US = 20.0
 
@@ -38,18 +38,6 @@ def build() -> morison.MorisonModel:
         members.append(morison.MorisonMember((0, 0, -17.0), (28.87 * math.cos(a), 28.87 * math.sin(a), -17.0),
                                              1.6, cd=0.63, ca=0.63, max_strip_length=28.87 / 6))
     return morison.MorisonModel(members, stretching="wheeler")
-
-
-def timeit(fn, n, repeats=5):
-    """Best of `repeats` batches of n calls, microseconds per call (the machine is shared)."""
-    fn()
-    best = math.inf
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        for _ in range(n):
-            fn()
-        best = min(best, (time.perf_counter() - t0) / n * 1e6)
-    return best
 
 
 def main() -> None:
@@ -76,12 +64,12 @@ def main() -> None:
                                                    m.added_mass, m.el_force)
 
     model.compute(0.0, r0, R, v0, w0, waves=wave, current=cp)
-    t_loads = timeit(loads_only, 5000)
-    t_still_k = timeit(kernel_step(np.zeros((6, 0))), 5000)
-    t_reg_k = timeit(kernel_step(wave.table), 5000)
-    t_still = timeit(lambda: model.compute(1.0, r0, R, v0, w0, current=cp), 5000)
-    t_reg = timeit(lambda: model.compute(1.0, r0, R, v0, w0, waves=wave, current=cp), 5000)
-    t_sea = timeit(lambda: model.compute(1.0, r0, R, v0, w0, waves=sea, current=cp), 100)
+    t_loads = best_of_us(loads_only, 5000)
+    t_still_k = best_of_us(kernel_step(np.zeros((6, 0))), 5000)
+    t_reg_k = best_of_us(kernel_step(wave.table), 5000)
+    t_still = best_of_us(lambda: model.compute(1.0, r0, R, v0, w0, current=cp), 5000)
+    t_reg = best_of_us(lambda: model.compute(1.0, r0, R, v0, w0, waves=wave, current=cp), 5000)
+    t_sea = best_of_us(lambda: model.compute(1.0, r0, R, v0, w0, waves=sea, current=cp), 100)
     print(f"loads kernel only              : {t_loads:8.2f} us/step  "
           f"({t_loads / TARGET_US:.2f} x target {TARGET_US} us)")
     print(f"step kernel, still water + current: {t_still_k:8.2f} us/step  ({t_still_k / TARGET_US:.2f} x target)")

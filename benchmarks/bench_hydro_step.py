@@ -27,22 +27,11 @@ from pathlib import Path
 os.environ.setdefault("NUMBA_NUM_THREADS", "1")
 
 import numpy as np  # noqa: E402
+from timing import best_of_us  # noqa: E402
 
 TARGET_US = 20.0
 ROOT = Path(__file__).resolve().parents[1]
 DECK = ROOT / "examples" / "mit_nrel_tlp_jonswap.yaml"
-
-
-def timeit(fn, n, repeats=5):
-    """Best of `repeats` batches of n calls, microseconds per call (the machine is shared)."""
-    fn()
-    best = math.inf
-    for _ in range(repeats):
-        t0 = time.perf_counter()
-        for _ in range(n):
-            fn()
-        best = min(best, (time.perf_counter() - t0) / n * 1e6)
-    return best
 
 
 def hydro_slot(overrides):
@@ -97,7 +86,7 @@ def main() -> None:
             t[0] += 0.0125
             s.module.calc_output(t[0], s.u, s.p, s.x, s.w)
 
-        us = timeit(evaluate, 2000)
+        us = best_of_us(evaluate, 2000)
         ws = info.get("wave_series")
         extra = (f", series {ws['megabytes']:.0f} MB ({ws['samples']} samples, dt {ws['dt']:.4g} s, "
                  f"<= {ws['levels_max']} depth levels)" if ws else "")
@@ -106,7 +95,7 @@ def main() -> None:
               f"init {t_init:.1f} s{extra}")
         if conv is None:
             y = s.module.calc_output(t[0], s.u, s.p, s.x, s.w)
-            conv = timeit(lambda: s.module.on_step_committed(t[0], s.u, y, s.p, s.x, s.w), 2000)
+            conv = best_of_us(lambda: s.module.on_step_committed(t[0], s.u, y, s.p, s.x, s.w), 2000)
             mem = s.x.xd.memory
             print(f"radiation convolution (once per committed step): {conv:8.2f} us "
                   f"({len(mem.pairs)} coefficient pairs x {mem.Krev.shape[-1]} kernel samples)")
@@ -140,7 +129,7 @@ def sums_ab(s) -> None:
            "Newman drift sum, phasors.cos_sin": lambda: newman_drift_force_phasor(nxt(), 0.8, 0.1, w, kx, ky, amp,
                                                                                  ph, PT, QT, cs, dw, out)}
     for rep in range(2):
-        res = {k: timeit(f, 2000) for k, f in fns.items()}
+        res = {k: best_of_us(f, 2000) for k, f in fns.items()}
         a, b, c, d = res.values()
         print(f"  A/B run {rep + 1} ({n} components): " + ", ".join(f"{k} {v:6.2f} us" for k, v in res.items())
               + f"; ratios libm/phasor: excitation {a / b:4.1f}, drift {c / d:4.1f}")
