@@ -131,10 +131,10 @@ def rotor_from_aerodyn(ad, *, hub_radius: float, precone: float = 0.0, shaft_til
         precone=precone, shaft_tilt=shaft_tilt, overhang=overhang, shaft_height=shaft_height,
         dr=dr, tip_radius=rtip)
     if options is None:
-        from .unsteady import UA_BL_QS, UA_BL_QS_GONZALEZ
-        # steady rotor: only the state-free B-L steady-state limit changes the coefficients (the
-        # dynamic models relax to the static polar in steady inflow)
-        ua = ad.ua_mod if ad.ua_mod in (UA_BL_QS, UA_BL_QS_GONZALEZ) else 0
+        from .unsteady import ua_mode_from_file
+        # the module's mapping; steady_loads evaluates the stateful models (HGM, Oye) by their
+        # steady state, the static polar
+        ua = ua_mode_from_file(ad.ua_mod)
         options = default_options(tip_loss=ad.tip_loss, hub_loss=ad.hub_loss,
                                   tan_ind=ad.tan_ind, ai_drag=ad.ai_drag, ti_drag=ad.ti_drag,
                                   skew=ad.skew_mod == 1, ua_mode=ua,

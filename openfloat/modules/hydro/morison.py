@@ -642,18 +642,13 @@ def move_points_rigidly(body, kin_body, st_el, st_end):
     for a in range(3):
         for b in range(3):
             T[a, b] = body[a, 0] * kin_body[b, 0] + body[a, 1] * kin_body[b, 1] + body[a, 2] * kin_body[b, 2]
-    for i in range(st_el.shape[0]):
-        d0 = st_el[i, 0] - kin_body[3, 0]
-        d1 = st_el[i, 1] - kin_body[3, 1]
-        d2 = st_el[i, 2] - kin_body[3, 2]
-        for a in range(3):
-            st_el[i, a] = body[3, a] + T[a, 0] * d0 + T[a, 1] * d1 + T[a, 2] * d2
-    for j in range(st_end.shape[0]):
-        d0 = st_end[j, 0] - kin_body[3, 0]
-        d1 = st_end[j, 1] - kin_body[3, 1]
-        d2 = st_end[j, 2] - kin_body[3, 2]
-        for a in range(3):
-            st_end[j, a] = body[3, a] + T[a, 0] * d0 + T[a, 1] * d1 + T[a, 2] * d2
+    for st in (st_el, st_end):                      # columns 0:3 of both layouts are the positions
+        for i in range(st.shape[0]):
+            d0 = st[i, 0] - kin_body[3, 0]
+            d1 = st[i, 1] - kin_body[3, 1]
+            d2 = st[i, 2] - kin_body[3, 2]
+            for a in range(3):
+                st[i, a] = body[3, a] + T[a, 0] * d0 + T[a, 1] * d1 + T[a, 2] * d2
 
 
 @numba.njit(cache=True)
