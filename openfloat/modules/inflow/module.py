@@ -27,6 +27,7 @@ from openfloat.core.contract import Context, Module, ModuleInit, PortSpec, State
 from openfloat.core.errors import DeckError
 from openfloat.modules.inflow import config as cfg
 from openfloat.modules.inflow.channels import INFLOW_CHANNELS
+from openfloat.modules.inflow.wind_field import gather_points
 
 #: bump when the generator changes the field for the same settings (invalidates the cache)
 GENERATOR_VERSION = "veers-1"
@@ -43,10 +44,14 @@ class InflowParams:
 
 
 class InflowWork:
+    """Stacked evaluation points (blade nodes, tower nodes, hub) and their velocities: the outputs
+    are views into ``out``, so one field evaluation per call fills all three."""
+
     def __init__(self):
         self.y: dict = {}
         self.probe_out = np.zeros((1, 3))
-        self.hub_out = np.zeros((1, 3))
+        self.pts = np.zeros((1, 3))
+        self.out = np.zeros((1, 3))
         self.n_calls = 0
 
 
@@ -234,23 +239,23 @@ class InflowModule(Module):
         w.y = {"wind_blades": np.zeros((0, 3)), "wind_tower": np.zeros((0, 3)), "wind_hub": np.zeros(3)}
         return ModuleInit(p, States(), {}, w.y, w)
 
-    def _buffers(self, u, w):
-        y = w.y
-        nb = u["blades"].position.shape[0]
-        nt = u["tower"].position.shape[0]
-        if y["wind_blades"].shape[0] != nb:
-            y["wind_blades"] = np.zeros((nb, 3))
-        if y["wind_tower"].shape[0] != nt:
-            y["wind_tower"] = np.zeros((nt, 3))
-        return y
+    def _buffers(self, pb, pt, w):
+        """(Re)size the stacked buffers to the meshes (sized on the first call: the structure's
+        meshes are wired after init); the outputs are views of ``w.out``."""
+        nb, nt = pb.shape[0], pt.shape[0]
+        if w.out.shape[0] != nb + nt + 1:
+            w.pts = np.zeros((nb + nt + 1, 3))
+            w.out = np.zeros((nb + nt + 1, 3))
+            w.y["wind_blades"] = w.out[:nb]
+            w.y["wind_tower"] = w.out[nb:nb + nt]
+            w.y["wind_hub"] = w.out[nb + nt]
+        return w.y
 
     def calc_output(self, t, u, p, x, w):
-        y = self._buffers(u, w)
-        f = p.field
-        f.velocity_at(u["blades"].position, t, y["wind_blades"])
-        f.velocity_at(u["tower"].position, t, y["wind_tower"])
-        f.velocity_at(u["hub"].position, t, w.hub_out)
-        y["wind_hub"][:] = w.hub_out[0]
+        pb, pt = u["blades"].position, u["tower"].position
+        y = self._buffers(pb, pt, w)
+        gather_points(pb, pt, u["hub"].position, w.pts)
+        p.field.velocity_at(w.pts, t, w.out)
         w.n_calls += 1
         return y
 

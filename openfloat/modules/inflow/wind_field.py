@@ -143,6 +143,22 @@ def grid_velocity(vel, twr, y0, dy, z0, dz, dt, periodic, u_adv, x_offset, t, pt
 
 
 @numba.njit(cache=True)
+def _copy_rows(src, out, k):
+    for i in range(src.shape[0]):
+        out[k + i, 0] = src[i, 0]
+        out[k + i, 1] = src[i, 1]
+        out[k + i, 2] = src[i, 2]
+    return k + src.shape[0]
+
+
+@numba.njit(cache=True)
+def gather_points(a, b, c, out):
+    """out = the rows of the (n, 3) arrays a, b and c stacked (one field evaluation for several
+    point sets)."""
+    _copy_rows(c, out, _copy_rows(b, out, _copy_rows(a, out, 0)))
+
+
+@numba.njit(cache=True)
 def uniform_velocity(time, speed, direction, vshr, hlinshr, vlinshr, gust, upflow, z_ref, l_ref,
                      t, pts, out):
     """InflowWind uniform-wind formula at time t (parameters linearly interpolated, held at ends)."""

@@ -106,6 +106,29 @@ def test_turbulent_box_cache_seed_and_sampling(tmp_path):
     assert u.std(axis=0).mean() == pytest.approx(kaimal.ntm_sigma(11.4, "B") * math.sqrt(frac), rel=0.3)
 
 
+def test_one_stacked_evaluation_equals_one_call_per_point_set(tmp_path):
+    """calc_output evaluates blades, tower and hub in one stacked call: identical to evaluating the
+    field at each point set separately (the former path), at several times of a run."""
+    from openfloat.modules.inflow.wind_field import gather_points
+    a, b, c = np.arange(12.0).reshape(4, 3), np.zeros((0, 3)), -np.ones((1, 3))
+    out = np.full((5, 3), np.nan)
+    gather_points(a, b, c, out)
+    np.testing.assert_array_equal(out, np.concatenate([a, b, c]))
+    for inflow in (_box(tmp_path), {"model": "steady", "speed": 10.0, "reference_height": 90.0,
+                                    "shear_exponent": 0.2, "direction_deg": 5.0}):
+        sim = _sim(tmp_path, inflow, t_max=0.3)
+        sim.run()
+        slot = _inflow(sim)
+        m, f, ys = sim.structure.y, slot.p.field, slot.y
+        for t in (0.0, 0.13, 0.3):
+            y = slot.module.calc_output(t, slot.u, slot.p, slot.x, slot.w)
+            assert y is ys
+            np.testing.assert_array_equal(y["wind_blades"], f.velocity_at(m["blades"].position, t))
+            np.testing.assert_array_equal(y["wind_tower"], f.velocity_at(m["tower"].position, t))
+            np.testing.assert_array_equal(y["wind_hub"], f.velocity_at(m["hub"].position, t)[0])
+            assert y["wind_hub"].shape == (3,)
+
+
 def test_bts_file_round_trip_through_the_module(tmp_path):
     from openfloat.io.turbsim_bts import write_bts
     box = _inflow(_sim(tmp_path, _box(tmp_path))).p.field
