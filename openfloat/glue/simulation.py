@@ -47,6 +47,7 @@ class ModuleSlot:
     load_links: list = field(default_factory=list)   # (output port, structural input port)
     motion_links: list = field(default_factory=list)  # (input port, structural output port)
     array_links: list = field(default_factory=list)   # (input port, producer slot, producer output port)
+    array_outputs: tuple = ()                          # names of the array (signal) output ports
     has_update: bool = False
     has_commit: bool = False
     held: bool = False        # outputs held over the step (simulation.hold_within_step)
@@ -118,6 +119,7 @@ class Simulation:
             if sim["integrator"] == "generalized_alpha" else {}))
         self._build_channels()
         self.n_eval = 0
+        self.n_partial = 0      # re-solves that reused some load modules' outputs (part of n_eval)
 
     # ---- wiring ---------------------------------------------------------------------------
     def _wire(self) -> None:
@@ -176,7 +178,9 @@ class Simulation:
         each input-output solve (registry.EVALUATION_ORDER); the structure, evaluated first, sees its
         array inputs from the previous solve (held signals such as generator torque)."""
         producers: dict[str, ModuleSlot] = {}
+        self._slot_of = {slot.section: slot for slot in self.slots}
         for slot in self.slots:
+            slot.array_outputs = tuple(port.name for port in slot.module.output_ports if port.kind == "array")
             for port in slot.module.output_ports:
                 if port.kind == "array":
                     if port.name in producers:
@@ -232,11 +236,13 @@ class Simulation:
         n = st.x.x.size
         st.x.x = y[:n]
 
-    def rhs(self, t: float, y: np.ndarray, commit: bool = False) -> np.ndarray:
+    def rhs(self, t: float, y: np.ndarray, commit: bool = False, keep: frozenset = frozenset()) -> np.ndarray:
         """dy/dt of the coupled continuous states: one input-output solve (returns a new array).
 
         With ``commit`` the structural motion meshes are refreshed with the solved accelerations
-        (needed for outputs; loads never depend on them: acceleration-linear loads are Jacobians)."""
+        (needed for outputs; loads never depend on them: acceleration-linear loads are Jacobians).
+        Load modules named in ``keep`` are not evaluated: their outputs of the last evaluation at
+        the same (t, y) and inputs are reused (the re-solve after a commit, :meth:`_resolve_committed`)."""
         self.n_eval += 1
         st = self.structure
         stm = st.module
@@ -254,8 +260,8 @@ class Simulation:
             point_loads[name].fill(0.0)
         jac_ports = []
         for slot in self.loaders:
-            if slot.held and not commit:
-                out = slot.y                  # loose coupling: outputs of the committed step
+            if (slot.held and not commit) or slot.section in keep:
+                out = slot.y                  # loose coupling (outputs of the committed step) or unchanged
             else:
                 for name, producer, src in slot.array_links:
                     slot.u[name] = producer.y[src]
@@ -325,6 +331,7 @@ class Simulation:
             for slot, x in zip(self.slots, ck["states"]):
                 slot.x = x
             self.n_eval = ck["n_eval"]
+            self.n_partial = ck.get("n_partial", 0)
             row = len(ck["data"])
             data[:row] = ck["data"]
             self.rhs(t, y, commit=True)   # rebuild workspaces at the restored state (pure)
@@ -332,7 +339,7 @@ class Simulation:
             n0, t = 0, 0.0
             y = st.x.x.copy()
             ydot = self.rhs(t, y, commit=True)
-            if self._commit(t, y):
+            if self._commit(t, y):                # first commit: modules start their states, full re-solve
                 ydot = self.rhs(t, y, commit=True)
             data[0] = self._record(t)
             row = 1
@@ -354,8 +361,10 @@ class Simulation:
                 self._check(t, y_new)
                 y = y_new
                 ydot = self.rhs(t, y, commit=True)
-                if self._commit(t, y):
-                    ydot = self.rhs(t, y, commit=True)
+                before = self._array_outputs_before_commit()
+                changed = self._commit(t, y)
+                if changed:
+                    ydot = self._resolve_committed(t, y, changed, before)
                 if n % every == 0:
                     data[row] = self._record(t)
                     if writer:
@@ -365,7 +374,7 @@ class Simulation:
                     save_checkpoint(checkpoint_file, {
                         "deck_hash": dhash, "n": n, "t": t, "y": y.copy(), "ydot": ydot.copy(),
                         "integrator": self.integrator, "states": [slot.x for slot in self.slots],
-                        "n_eval": self.n_eval, "data": data[:row].copy()})
+                        "n_eval": self.n_eval, "n_partial": self.n_partial, "data": data[:row].copy()})
                 if progress is not None and (n % 200 == 0 or n == n_steps):
                     progress(t, t_max)
         except SimulationDiverged as exc:
@@ -410,14 +419,42 @@ class Simulation:
                 return _u
             slot.x = slot.module.update_states(t, dt, u_of_t, slot.p, slot.x, slot.w)
 
-    def _commit(self, t: float, y: np.ndarray) -> bool:
-        """on_step_committed of every module; True if a module's outputs changed (re-solve needed)."""
-        changed = False
+    def _commit(self, t: float, y: np.ndarray) -> list[str]:
+        """on_step_committed of every module; the sections whose outputs it changed (re-solve needed)."""
+        changed = []
         for slot in self.slots:
             if slot.has_commit:
                 slot.x = slot.module.on_step_committed(t, slot.u, slot.y, slot.p, slot.x, slot.w)
-                changed = changed or slot.module.outputs_changed_at_commit(slot.p, slot.x, slot.w)
+                if slot.module.outputs_changed_at_commit(slot.p, slot.x, slot.w):
+                    changed.append(slot.section)
         return changed
+
+    def _array_outputs_before_commit(self) -> dict:
+        """Copies of the array outputs (signals) of the modules that act at a commit."""
+        return {(slot.section, name): np.array(slot.y[name], copy=True)
+                for slot in self.slots if slot.has_commit for name in slot.array_outputs}
+
+    def _resolve_committed(self, t: float, y: np.ndarray, changed: list[str], before: dict) -> np.ndarray:
+        """Re-solve the committed step after on_step_committed changed outputs of ``changed``.
+
+        A load module's outputs are a function of (t, its inputs, its states) and do not depend on
+        the structural accelerations (contract), so only the changed modules and the modules whose
+        array inputs changed (transitively, in evaluation order) are evaluated again; the others keep
+        the outputs of the commit evaluation at the same (t, y). A controller sample that changes the
+        generator torque thus costs one structural solve, not a full input-output solve. Signals are
+        compared by value (``before``: the array outputs before the commit).
+        """
+        dirty = {key for key, old in before.items()
+                 if key[0] in changed and not np.array_equal(old, self._slot_of[key[0]].y[key[1]])}
+        keep = set()
+        for slot in self.loaders:
+            if slot.section in changed or any((producer.section, src) in dirty
+                                              for _, producer, src in slot.array_links):
+                dirty.update((slot.section, name) for name in slot.array_outputs)
+            else:
+                keep.add(slot.section)
+        self.n_partial += bool(keep)
+        return self.rhs(t, y, commit=True, keep=frozenset(keep))
 
     def _record(self, t: float) -> np.ndarray:
         row = self._row
@@ -450,6 +487,7 @@ class Simulation:
                    "t_end_s": t_end, "t_max_s": self.t_max, "wall_time_s": wall,
                    "sim_to_wall": (t_end / wall) if wall > 0 else None,
                    "integrator": self.integrator.name, "rhs_evaluations": self.n_eval,
+                   "rhs_partial_evaluations": self.n_partial,
                    "completed": diverged is None, "channels": channels}
         if hasattr(self.integrator, "stats"):
             summary["integrator_stats"] = self.integrator.stats()
