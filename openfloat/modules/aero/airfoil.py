@@ -260,7 +260,7 @@ def _wrap(alpha):
     return (alpha + math.pi) % (2.0 * math.pi) - math.pi
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _find(tab_x, i0, i1, alpha):
     """(lo, w): bracketing index and weight in table slice [i0, i1), clamped at the ends."""
     if alpha <= tab_x[i0]:
@@ -278,7 +278,7 @@ def _find(tab_x, i0, i1, alpha):
     return lo, (alpha - tab_x[lo]) / (tab_x[hi] - tab_x[lo])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _table_weights(af_off, logre, iaf, re):
     """(t0, t1, w1): the two tables bracketing log(re) and the weight of t1."""
     t0 = af_off[iaf]
@@ -297,7 +297,7 @@ def _table_weights(af_off, logre, iaf, re):
     return j, j + 1, w
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _lookup3(p_alpha, c1, c2, c3, tab_off, t0, t1, w, alpha):
     """Three columns at alpha, one index search per table, blended between tables t0, t1."""
     lo, u = _find(p_alpha, tab_off[t0], tab_off[t0 + 1], alpha)
@@ -312,7 +312,7 @@ def _lookup3(p_alpha, c1, c2, c3, tab_off, t0, t1, w, alpha):
     return v1, v2, v3
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha, re):
     """Static (cl, cd, cm) of airfoil ``iaf`` at alpha [rad] and Reynolds number re.
 
@@ -325,7 +325,7 @@ def polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha, re
     return _lookup3(p_alpha, p_cl, p_cd, p_cm, tab_off, t0, t1, w, a)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def polar_eval_ua(p_alpha, p_sep, tab_off, af_off, logre, iaf, alpha, re):
     """(f_st, cl_fs) of airfoil ``iaf`` at alpha, for the dynamic-stall models."""
     a = _wrap(alpha)
@@ -334,7 +334,7 @@ def polar_eval_ua(p_alpha, p_sep, tab_off, af_off, logre, iaf, alpha, re):
     return f, c
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def polar_eval_bl(p_alpha, p_sep, p_cm, tab_off, af_off, logre, iaf, alpha, re, row):
     """(cl, cd, cm) of the B-L steady state: cl, cd stored in rows ``row``, ``row + 1`` of p_sep, cm
     the static polar's (one table search for the three)."""

@@ -87,7 +87,7 @@ def default_options(*, tip_loss=True, hub_loss=True, tan_ind=True, ai_drag=True,
     return o
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def prandtl_factor(B, r, rtip, rhub, phi, tip, hub):
     """Prandtl tip x hub loss factor F in [0, 1]."""
     s = abs(math.sin(phi))
@@ -108,7 +108,7 @@ def prandtl_factor(B, r, rtip, rhub, phi, tip, hub):
     return F
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def buhl_induction(k, F):
     """Axial induction from Buhl's high-induction relation, written in k (Ning 2014 eq. 16)."""
     g1 = 2.0 * F * k - (10.0 / 9.0 - F)
@@ -120,7 +120,7 @@ def buhl_induction(k, F):
     return (g1 - math.sqrt(g2)) / g3
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def induction_from_k(k, F):
     """a(k): momentum theory a = k/(1+k) up to k = 2/3 (a = 0.4), Buhl beyond."""
     if k <= 2.0 / 3.0:
@@ -128,7 +128,7 @@ def induction_from_k(k, F):
     return buhl_induction(k, F)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _residual(phi, Vx, Vy, r, chord, theta, B, rtip, rhub, re, iaf, tip, hub, tanind, aidrag,
               tidrag, p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre):
     """Ning's residual and the inductions at phi. Returns (R, a, ap, F)."""
