@@ -85,6 +85,7 @@ class LMWork:
     anch_ten: np.ndarray
     line_max: np.ndarray
     line_min: np.ndarray
+    failed_at_commit: bool = False   # a line failed at the last commit
 
 
 class LumpedMassMooringModule(MooringSystemBase):
@@ -198,9 +199,11 @@ class LumpedMassMooringModule(MooringSystemBase):
     def on_step_committed(self, t, u, y, p, x, w):
         self._bind(x, w)
         monitor = x.xd.monitor
+        w.failed_at_commit = False
         if monitor.failures:
             events = monitor.update(t, w.lm)   # releases / removes the failed lines (in x.other's arrays)
             if events:
+                w.failed_at_commit = True
                 self._log_failures(events, x)
                 self.calc_output(t, u, p, x, w)
         self._update_stats(t, p, x, w)

@@ -34,6 +34,7 @@ class TendonWork:
     slack: np.ndarray
     new_slack: np.ndarray
     broke: np.ndarray
+    broke_at_commit: bool = False   # a tendon broke at the last commit
 
 
 @dataclass
@@ -106,12 +107,17 @@ class TendonMooring(Module):
             for i in np.flatnonzero(w.new_slack):
                 if len(ev.log) < 1000:
                     ev.log.append({"time": t, "event": "slack", "line": int(i + 1)})
+        w.broke_at_commit = bool(n_broke)
         if n_broke:
             for i in np.flatnonzero(w.broke):
                 ev.intact[i] = False
                 ev.log.append({"time": t, "event": "break", "line": int(i + 1),
                                "tension_n": float(w.fair_ten[i])})
         return x
+
+    def outputs_changed_at_commit(self, p, x, w):
+        """True right after a tendon broke at the commit (its load is then 0 at this step already)."""
+        return w.broke_at_commit
 
     def channels(self, p):
         n = len(p.L0)

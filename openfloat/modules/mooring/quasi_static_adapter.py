@@ -47,6 +47,7 @@ class QSWork:
     line_max: np.ndarray
     line_min: np.ndarray
     stiffness0: np.ndarray       # (6, 6) analytic stiffness at the rest position [N/m, N/rad, ...]
+    failed_at_commit: bool = False   # a line failed at the last commit
 
 
 @numba.njit(cache=True)
@@ -124,10 +125,12 @@ class QuasiStaticMooringModule(MooringSystemBase):
     def on_step_committed(self, t, u, y, p, x, w):
         qs = w.qs
         monitor = x.xd.monitor
+        w.failed_at_commit = False
         if monitor.failures:
             qs.line_on[:] = x.xd.intact
             events = monitor.update(t, qs)   # removes the failed lines from qs
             if events:
+                w.failed_at_commit = True
                 self._log_failures(events, x)
                 self.calc_output(t, u, p, x, w)   # loads and tensions without the failed lines
         self._update_stats(t, p, x, w)

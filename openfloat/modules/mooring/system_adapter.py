@@ -259,6 +259,10 @@ class MooringSystemBase(Module):
 
     name = "mooring"
 
+    def outputs_changed_at_commit(self, p, x, w):
+        """True right after a line failed at the commit (its loads are then recomputed without it)."""
+        return w.failed_at_commit
+
     def channels(self, p):
         n = p.n_lines
         ch = ([ChannelSpec(f"FAIRTEN{i + 1}", "N", f"fairlead tension of line {i + 1}") for i in range(n)]
