@@ -430,8 +430,8 @@ class Simulation:
         return changed
 
     def _array_outputs_before_commit(self) -> dict:
-        """Copies of the array outputs (signals) of the modules that act at a commit."""
-        return {(slot.section, name): np.array(slot.y[name], copy=True)
+        """The array outputs (signals) of the modules that act at a commit, as bytes (exact copies)."""
+        return {(slot.section, name): np.asarray(slot.y[name]).tobytes()
                 for slot in self.slots if slot.has_commit for name in slot.array_outputs}
 
     def _resolve_committed(self, t: float, y: np.ndarray, changed: list[str], before: dict) -> np.ndarray:
@@ -442,10 +442,10 @@ class Simulation:
         array inputs changed (transitively, in evaluation order) are evaluated again; the others keep
         the outputs of the commit evaluation at the same (t, y). A controller sample that changes the
         generator torque thus costs one structural solve, not a full input-output solve. Signals are
-        compared by value (``before``: the array outputs before the commit).
+        compared bit for bit (``before``: the array outputs before the commit).
         """
         dirty = {key for key, old in before.items()
-                 if key[0] in changed and not np.array_equal(old, self._slot_of[key[0]].y[key[1]])}
+                 if key[0] in changed and np.asarray(self._slot_of[key[0]].y[key[1]]).tobytes() != old}
         keep = set()
         for slot in self.loaders:
             if slot.section in changed or any((producer.section, src) in dirty
