@@ -27,7 +27,7 @@ from openfloat.core.contract import Context, Module, StructuralModule
 from openfloat.core.errors import DeckError, SimulationDiverged
 from openfloat.core.mesh import LoadMesh, extrapolate_motion, transfer_loads_to_point
 from openfloat.glue.integrators import make_integrator
-from openfloat.glue.solve import first_out_of_bounds, solve_enabled
+from openfloat.glue.solve import first_out_of_bounds, solve_enabled, subtract_congruence
 from openfloat.glue.registry import EVALUATION_ORDER, module_class
 
 
@@ -120,6 +120,7 @@ class Simulation:
         self._build_channels()
         self.n_eval = 0
         self.n_partial = 0      # re-solves that reused some load modules' outputs (part of n_eval)
+        self._predicted: dict[str, dict] = {}   # per module: motion buffers of _advance_discrete
 
     # ---- wiring ---------------------------------------------------------------------------
     def _wire(self) -> None:
@@ -293,8 +294,7 @@ class Simulation:
             if self._identity_jac[name]:
                 M_eff -= acc_jac[name]
             else:
-                J = stm.load_port_jacobian(name, st.p, st.x, st.w)
-                M_eff -= J.T @ acc_jac[name] @ J
+                subtract_congruence(M_eff, stm.load_port_jacobian(name, st.p, st.x, st.w), acc_jac[name])
         vdot = self._vdot
         if not solve_enabled(M_eff, f, self._enabled, self._solve_work, vdot):
             raise SimulationDiverged(time=t, module=st.section, state="mass matrix", value="singular",
@@ -403,7 +403,9 @@ class Simulation:
             if not slot.has_update:
                 continue
             committed = {name: slot.u[name] for name, _ in slot.motion_links}
-            predicted = {name: mm.copy() for name, mm in committed.items()}
+            predicted = self._predicted.get(slot.section)
+            if predicted is None:        # buffers of the predicted motion, fully rewritten by u_of_t
+                predicted = self._predicted[slot.section] = {name: mm.copy() for name, mm in committed.items()}
             u_pred = dict(slot.u)
             u_pred.update(predicted)
 

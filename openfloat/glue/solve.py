@@ -53,6 +53,37 @@ def solve_enabled(M, f, enabled, work, out):
 
 
 @numba.njit(cache=True)
+def subtract_congruence(M, J, A):
+    """M -= J^T A J in place (J (m, n), A (m, m)): acceleration Jacobians of a load port moved
+    into the structural mass matrix. Columns of J that are exactly zero are skipped."""
+    m, n = J.shape
+    JtA = np.zeros((n, m))
+    used = np.zeros(n, dtype=np.bool_)
+    for c in range(n):
+        for r in range(m):
+            if J[r, c] != 0.0:
+                used[c] = True
+                break
+    for c in range(n):
+        if used[c]:
+            for k in range(m):
+                acc = 0.0
+                for r in range(m):
+                    acc += J[r, c] * A[r, k]
+                JtA[c, k] = acc
+    for a in range(n):
+        if not used[a]:
+            continue
+        for b in range(n):
+            if not used[b]:
+                continue
+            acc = 0.0
+            for k in range(m):
+                acc += JtA[a, k] * J[k, b]
+            M[a, b] -= acc
+
+
+@numba.njit(cache=True)
 def lu_solve_factored(lu, piv, b, out):
     """Solve with a LAPACK-style LU factorisation (scipy.linalg.lu_factor output): out = A^-1 b."""
     n = lu.shape[0]
