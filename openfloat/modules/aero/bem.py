@@ -217,7 +217,7 @@ def _brent(lo, hi, flo, fhi, Vx, Vy, r, chord, theta, B, rtip, rhub, re, iaf, ti
     return b
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _secant_from_guess(phi0, Vx, Vy, r, chord, theta, B, rtip, rhub, re, iaf, tip, hub, tanind, aidrag,
                        tidrag, p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre):
     """Warm start: a Newton step with the slope of R at frozen inductions,

@@ -162,7 +162,7 @@ def ua_init(mode, alpha, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, ta
     return x
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def ua_coefs(mode, x, alpha, alpha_dot, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off, logre, p_ua):
     """Unsteady (cl, cd, cm) from the states x and the current inputs (direct feedthrough)."""
     if mode == UA_BL:
