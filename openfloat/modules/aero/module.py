@@ -591,8 +591,8 @@ class AeroModule(Module):
 
     def update_states(self, t, dt, u_of_t, p, x, w):
         xd = x.xd
-        if p.ua_mode == UA_NONE or not xd.ready:
-            return x
+        if not xd.ready or not (p.ua_mode == UA_BL or is_stateful(p.ua_mode)):
+            return x            # static polars and the B-L steady states have no states to advance
         if p.ua_mode == UA_BL:
             # AeroDyn's discrete update: one step from the states' time to the last committed inputs
             dt_bl = xd.t_now - xd.ua[0, 0, K_TIME]
