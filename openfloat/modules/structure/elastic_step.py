@@ -10,6 +10,9 @@ Kinematics, meshes and loads use the same terms in the same order as the unfused
 (identical results); the mass matrix sums each beam as a composite body (round-off level
 differences, O(points x DOFs) instead of O(points x DOFs^2)). Removed as well: the per-call
 cost of 25-43 numba arguments and the Python glue between the calls.
+
+Cache note: numba keys a cached kernel on the hash of its own file, so a change of a callee in
+elastic_kinematics / elastic_dynamics needs an edit here too (touching the file is not enough).
 """
 
 from __future__ import annotations
