@@ -43,7 +43,9 @@ def main() -> None:
     st = r.summary.get("integrator_stats", {})
     print(f"flagship {a.tmax:g} s simulated (dt {a.dt or 'deck'}): time loop {wall:.1f} s wall, "
           f"{a.tmax / wall:.2f}x real time (target >= 10x); diverged: {r.diverged}")
+    partial = r.summary.get("rhs_partial_evaluations", 0)
     print(f"rhs evaluations per step {r.summary['rhs_evaluations'] / steps:.2f}"
+          f" (of which partial re-solves after a controller sample {partial / steps:.2f})"
           + (f" (Newton iterations {st['newton_iterations_per_step']:.2f}, Jacobians {st['jacobian_evaluations']},"
              f" unconverged steps {st['unconverged_steps']})" if st else ""))
     if a.profile > 0:
