@@ -1,7 +1,8 @@
 """Benchmark: the flagship run, examples/nrel5mw_tlp.yaml (NREL 5-MW on the WindStar TLP, turbulent wind,
 JONSWAP waves, all modules), 600 s simulated.
 
-Reports the wall time of the time loop and simulated time / wall time after a JIT warm-up (a short run of
+Reports the wall time of the time loop (writing the .out file, as the README run does; no figure page)
+and simulated time / wall time after a JIT warm-up (a short run of
 the same deck: numba kernels are cached on disk, the hull coefficients and the wind box in their caches),
 and with ``--profile`` the top functions of a cProfile of a shorter run (where the step time goes).
 Threads pinned to one.  Aim (issue 7): >= 10x real time on the 2-core reference machine.
@@ -17,6 +18,7 @@ for _v in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_
     os.environ.setdefault(_v, "1")
 
 import argparse  # noqa: E402
+import tempfile  # noqa: E402
 import time  # noqa: E402
 from pathlib import Path  # noqa: E402
 
@@ -37,7 +39,8 @@ def main() -> None:
     t0 = time.perf_counter()
     run(DECK, t_max=2.0, overrides=over)                 # warm-up: JIT/cache load, hull and wind caches
     print(f"warm-up (init + 2 s): {time.perf_counter() - t0:.1f} s wall")
-    r = run(DECK, t_max=a.tmax, overrides=over)
+    with tempfile.TemporaryDirectory() as outdir:     # the .out is written, as the README run does
+        r = run(DECK, outdir=outdir, t_max=a.tmax, overrides=over)
     wall = r.summary["wall_time_s"]
     steps = round(a.tmax / r.summary["dt_s"])
     st = r.summary.get("integrator_stats", {})
