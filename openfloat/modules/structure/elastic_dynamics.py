@@ -93,7 +93,7 @@ def add_frame_load(fr, ip, force, moment, P_Jv, Jw, f_out):
                      + Jw[fr, 0, a] * moment[0] + Jw[fr, 1, a] * moment[1] + Jw[fr, 2, a] * moment[2])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def point_accelerations(P_Jv, P_ab, act, nact, vdot, out):
     """a_i = Jv_i vdot + a_b,i for every point."""
     for ip in range(P_Jv.shape[0]):
@@ -105,7 +105,7 @@ def point_accelerations(P_Jv, P_ab, act, nact, vdot, out):
             out[ip, i] = s
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def cut_loads(first, last, point, masses, P_pos, P_acc, ext_force, ext_moment, gravity, out):
     """Loads transmitted across a cut onto the part holding the points first..last-1:
     F = sum (F_ext + m g - m a), M = sum (r - point) x (F_ext + m g - m a) + M_ext (inertial

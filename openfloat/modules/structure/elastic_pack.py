@@ -19,7 +19,7 @@ import numpy as np
 # header of the int buffer
 IH_N, IH_NT, IH_NB, IH_NBN, IH_NPT, IH_NBODY = 0, 1, 2, 3, 4, 5
 IH_TOWER0, IH_TOP, IH_APEX, IH_BLADE0, IH_GEAZ_ON = 6, 7, 8, 9, 10
-IH_NGROUP, IH_NSINGLE = 11, 12
+IH_NGROUP, IH_NSINGLE, IH_HUB_CM, IH_IMU = 11, 12, 13, 14
 IH_FOFF = 16
 
 FP_NAMES = ("reference_point", "tower_base", "tw_h", "phi_fa", "dphi_fa", "ax_fa", "phi_ss", "dphi_ss",
@@ -37,7 +37,9 @@ WK_NAMES = ("O", "R", "Jv", "Jw", "V", "W", "AB", "WB", "P_pos", "P_Jv", "P_vel"
             "mh_p", "mh_R", "mh_v", "mh_w", "mh_a", "mh_al",
             "mn_p", "mn_R", "mn_v", "mn_w", "mn_a", "mn_al",
             # load inputs (force, moment): platform, tower, blades, hub, nacelle
-            "lp_f", "lp_m", "lt_f", "lt_m", "lb_f", "lb_m", "lh_f", "lh_m", "ln_f", "ln_m")
+            "lp_f", "lp_m", "lt_f", "lt_m", "lb_f", "lb_m", "lh_f", "lh_m", "ln_f", "ln_m",
+            # output channels (elastic_record): external loads per point, scratch
+            "ext_f", "ext_m", "rec_work")
 # scalars (index in the "scalars" parameter)
 S_TILT, S_HUB_CM, S_HUB_RAD, S_GEAR, S_GRAVITY = 0, 1, 2, 3, 4
 N_SCALARS = 5
@@ -64,6 +66,7 @@ def work_shapes(n: int, nt: int, nb: int, nbn: int, npt: int) -> list[tuple[str,
                        f"{tag}_a": (nn, 3), f"{tag}_al": (nn, 3)})
     for tag, nn in (("lp", 1), ("lt", nmt), ("lb", nmb), ("lh", 1), ("ln", 1)):
         shapes.update({f"{tag}_f": (nn, 3), f"{tag}_m": (nn, 3)})
+    shapes.update({"ext_f": (npt, 3), "ext_m": (npt, 3), "rec_work": (40,)})
     return [(name, shapes[name]) for name in WK_NAMES]
 
 
@@ -83,7 +86,7 @@ def _pack(arrays, dtype):
 
 def pack_params(float_params: dict, int_params: dict, dims: dict):
     """(fb, ib, float views by name, int views by name, work offsets); ``dims`` holds n, nt, nb, nbn,
-    npt and the point indices tower0, tower_top, apex, blade0 and geaz_enabled."""
+    npt, the point indices tower0, tower_top, apex, blade0, hub_cm, imu and geaz_enabled."""
     fb, foff, fviews = _pack([float_params[k] for k in FP_NAMES], np.float64)
     wshapes = work_shapes(dims["n"], dims["nt"], dims["nb"], dims["nbn"], dims["npt"])
     woff = np.cumsum([0] + [int(np.prod(s)) for _, s in wshapes])
@@ -92,6 +95,7 @@ def pack_params(float_params: dict, int_params: dict, dims: dict):
     header[IH_NPT], header[IH_NBODY] = dims["npt"], np.asarray(int_params["body_frame"]).shape[0]
     header[IH_TOWER0], header[IH_TOP], header[IH_APEX] = dims["tower0"], dims["tower_top"], dims["apex"]
     header[IH_BLADE0], header[IH_GEAZ_ON] = dims["blade0"], int(dims["geaz_enabled"])
+    header[IH_HUB_CM], header[IH_IMU] = dims["hub_cm"], dims["imu"]
     header[IH_NGROUP] = np.asarray(int_params["groups"]).shape[0]
     header[IH_NSINGLE] = np.asarray(int_params["singles"]).shape[0]
     header[IH_FOFF:IP_OFF] = foff

@@ -12,7 +12,8 @@ differences, O(points x DOFs) instead of O(points x DOFs^2)). Removed as well: t
 cost of 25-43 numba arguments and the Python glue between the calls.
 
 Cache note: numba keys a cached kernel on the hash of its own file, so a change of a callee in
-elastic_kinematics / elastic_dynamics needs an edit here too (touching the file is not enough).
+elastic_kinematics / elastic_dynamics needs an edit here too (touching the file is not enough);
+the same holds for elastic_record, which calls ensure_kinematics.
 """
 
 from __future__ import annotations
@@ -286,60 +287,3 @@ def qdot(x, out):
     out[3] = phid
     out[4] = -sp * u3 + cp * u4
     out[5] = u5 + st * phid
-
-
-@numba.njit(cache=True)
-def body_torques(which, body_frame, body_inertia, shaft_axis_n, gear_ratio, gen_speed, R, Jw, W, WB, vd, out):
-    """out = sum over the rigid bodies ``which`` (indices in body_frame: 1 nacelle, 2 generator,
-    3 hub) of -(I alpha + w x I w), inertial axes; the generator (frame -1) spins about the shaft
-    axis of the nacelle frame at gear_ratio x the generator azimuth speed."""
-    n = vd.shape[0]
-    for i in range(3):
-        out[i] = 0.0
-    I = np.empty((3, 3))
-    om = np.empty(3)
-    wb = np.empty(3)
-    al = np.empty(3)
-    ax = np.zeros(3)
-    for s_ in range(which.shape[0]):
-        bi = which[s_]
-        fr = body_frame[bi]
-        gen = fr < 0
-        f = 2 if gen else fr
-        for i in range(3):
-            for j in range(3):
-                v = 0.0
-                for a in range(3):
-                    t = 0.0
-                    for b in range(3):
-                        t += body_inertia[bi, a, b] * R[f, j, b]
-                    v += R[f, i, a] * t
-                I[i, j] = v
-            om[i] = W[f, i]
-            wb[i] = WB[f, i]
-        rate = 0.0
-        if gen:
-            for i in range(3):
-                ax[i] = R[f, i, 0] * shaft_axis_n[0] + R[f, i, 1] * shaft_axis_n[1] + R[f, i, 2] * shaft_axis_n[2]
-            rate = gear_ratio * gen_speed
-            c0 = om[1] * ax[2] - om[2] * ax[1]
-            c1 = om[2] * ax[0] - om[0] * ax[2]
-            c2 = om[0] * ax[1] - om[1] * ax[0]
-            wb[0] += c0 * rate
-            wb[1] += c1 * rate
-            wb[2] += c2 * rate
-            for i in range(3):
-                om[i] += ax[i] * rate
-        for i in range(3):
-            s = 0.0
-            for k in range(n):
-                s += Jw[f, i, k] * vd[k]
-            if gen:
-                s += ax[i] * gear_ratio * vd[ek.I_GEAZ]
-            al[i] = s + wb[i]
-        h0 = I[0, 0] * om[0] + I[0, 1] * om[1] + I[0, 2] * om[2]
-        h1 = I[1, 0] * om[0] + I[1, 1] * om[1] + I[1, 2] * om[2]
-        h2 = I[2, 0] * om[0] + I[2, 1] * om[1] + I[2, 2] * om[2]
-        out[0] -= I[0, 0] * al[0] + I[0, 1] * al[1] + I[0, 2] * al[2] + (om[1] * h2 - om[2] * h1)
-        out[1] -= I[1, 0] * al[0] + I[1, 1] * al[1] + I[1, 2] * al[2] + (om[2] * h0 - om[0] * h2)
-        out[2] -= I[2, 0] * al[0] + I[2, 1] * al[1] + I[2, 2] * al[2] + (om[0] * h1 - om[1] * h0)

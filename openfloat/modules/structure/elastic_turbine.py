@@ -32,8 +32,8 @@ import numpy as np
 from openfloat.core.contract import Context, ModuleInit, PortSpec, StateLayout, States, StructuralModule
 from openfloat.core.errors import DeckError
 from openfloat.core.mesh import LoadMesh, MotionMesh
-from openfloat.modules.structure import elastic_dynamics as ed
 from openfloat.modules.structure import elastic_kinematics as ek
+from openfloat.modules.structure import elastic_record as er
 from openfloat.modules.structure import elastic_step as es
 from openfloat.modules.structure.elastic_pack import check_shapes, pack_params, work_views
 from openfloat.modules.structure.elastic_channels import ALL_CHANNELS, dof_names, state_names
@@ -99,7 +99,6 @@ class ElasticWork:
     (elastic_pack), including the motion meshes and the load inputs the fused kernels read."""
 
     def __init__(self, p: ElasticParams, n: int):
-        npt = p.layout["n_points"]
         self.wb, v = work_views(*p.work_layout)
         for name in ("O", "R", "Jv", "Jw", "V", "W", "AB", "WB", "P_pos", "P_Jv", "P_vel", "P_ab", "P_R",
                      "P_Jw", "P_w", "P_acc", "kin_work", "dyn_work", "M", "f", "vdot", "x_cached",
@@ -109,14 +108,11 @@ class ElasticWork:
         self.J_platform = np.zeros((6, n))
         self.J_platform[:, :6] = np.eye(6)
         self.J_point = np.zeros((6, n))
-        self.ext_F = np.zeros((npt, 3))
-        self.ext_M = np.zeros((npt, 3))
-        self.cut = np.zeros(6)
         self.mesh = {name: MotionMesh(v[f"{tag}_p"], v[f"{tag}_R"], v[f"{tag}_v"], v[f"{tag}_w"], v[f"{tag}_a"],
                                       v[f"{tag}_al"])
                      for name, tag in (("platform", "mp"), ("tower", "mt"), ("blades", "mb"), ("hub", "mh"),
                                        ("nacelle", "mn"))}
-        # load inputs in the packed buffer; mass_and_forces copies any other LoadMesh into them
+        # load inputs in the packed buffer; mass_and_forces and record copy any other LoadMesh into them
         self.load_slots = tuple((name, v[f"{tag}_f"], v[f"{tag}_m"])
                                 for name, tag in (("platform_loads", "lp"), ("tower_loads", "lt"),
                                                   ("blade_loads", "lb"), ("hub_loads", "lh"),
@@ -198,13 +194,18 @@ class ElasticTurbine(StructuralModule):
         return out
 
     # ---- dynamics -----------------------------------------------------------------------------
-    def mass_and_forces(self, t, u, p, x, w):
+    @staticmethod
+    def _sync_loads(u, w):
+        """Copy load inputs that are not the module's packed arrays into them (the kernels read those)."""
         for name, F, Mo in w.load_slots:
             lm = u[name]
             if lm.force is not F:
                 F[:] = lm.force
             if lm.moment is not Mo:
                 Mo[:] = lm.moment
+
+    def mass_and_forces(self, t, u, p, x, w):
+        self._sync_loads(u, w)
         es.dynamics(x.x, u["blade_pitch"], p.fb, p.ib, w.wb, u["generator_torque"], u["hss_brake_torque"],
                     u["yaw_moment"], u["rotor_locked"])
         return w.M, w.f
@@ -245,89 +246,9 @@ class ElasticTurbine(StructuralModule):
         return list(ALL_CHANNELS)
 
     def record(self, t, u, y, p, x, w, out):
-        n = self.n_dof
-        self._update(p, x, w, u.get("blade_pitch"))
-        q, v = x.x[:n], x.x[n:]
-        vd = w.vdot
-        L = p.layout
-        ed.point_accelerations(w.P_Jv, w.P_ab, p.act, p.nact, vd, w.P_acc)
-        out[:3] = q[:3] - p.reference_point
-        out[3:6] = np.degrees(q[3:6])
-        out[6:9] = v[:3]
-        out[9:12] = np.degrees(v[3:6])
-        out[12:15] = vd[:3]
-        out[15:18] = np.degrees(vd[3:6])
-        k = 18
-        # external loads per point
-        eF, eM = w.ext_F, w.ext_M
-        eF[:] = 0.0
-        eM[:] = 0.0
-        t0, b0 = L["tower0"], L["blade0"]
-        tl, bl = u["tower_loads"], u["blade_loads"]
-        eF[t0:t0 + p.n_tower + 1] = tl.force
-        eM[t0:t0 + p.n_tower + 1] = tl.moment
-        eF[b0:] = bl.force
-        eM[b0:] = bl.moment
-        eF[L["apex"]] += u["hub_loads"].force[0]
-        eM[L["apex"]] += u["hub_loads"].moment[0]
-        eF[L["tower_top"]] += u["nacelle_loads"].force[0]
-        eM[L["tower_top"]] += u["nacelle_loads"].moment[0]
-        RP = w.R[ek.F_P]
-        base = w.O[ek.F_P] + RP @ p.tower_base
-        cut = w.cut
-        ed.cut_loads(t0, L["n_points"], base, p.masses, w.P_pos, w.P_acc, eF, eM, p.gravity, cut)
-        cut[3:] += self._body_torques(p, w, vd, (1, 2, 3))
-        out[k:k + 3] = RP.T @ cut[:3] / 1e3
-        out[k + 3:k + 6] = RP.T @ cut[3:] / 1e3
-        k += 6
-        RT = w.R[ek.F_T]
-        out[k] = q[ek.I_FA1] * p.phi_fa[0, -1] + q[ek.I_FA2] * p.phi_fa[1, -1]
-        out[k + 1] = q[ek.I_SS1] * p.phi_ss[0, -1] + q[ek.I_SS2] * p.phi_ss[1, -1]
-        a_top = w.P_acc[L["tower_top"]]
-        out[k + 2] = RT[:, 0] @ a_top
-        out[k + 3] = RT[:, 1] @ a_top
-        out[k + 4] = w.R[ek.F_S][:, 0] @ w.P_acc[L["imu"]]
-        k += 5
-        # blade 1 root
-        fc = ek.F_C0
-        Rc = w.R[fc]
-        root = w.O[fc] + Rc[:, 2] * p.hub_rad
-        nbn = p.n_blade_nodes
-        ed.cut_loads(b0, b0 + nbn + 1, root, p.masses, w.P_pos, w.P_acc, eF, eM, p.gravity, cut)
-        out[k] = Rc[:, 0] @ cut[3:] / 1e3
-        out[k + 1] = Rc[:, 1] @ cut[3:] / 1e3
-        tip = w.P_pos[b0 + nbn] - w.O[fc]
-        oop = Rc[:, 0] @ tip
-        ipd = Rc[:, 1] @ tip
-        out[k + 2] = oop
-        out[k + 3] = ipd
-        out[k + 4] = oop
-        k += 5
-        rot_speed = v[ek.I_GEAZ] + v[ek.I_DRTR]
-        out[k] = rot_speed * 30.0 / np.pi
-        out[k + 1] = v[ek.I_GEAZ] * p.gear_ratio * 30.0 / np.pi
-        out[k + 2] = np.degrees(q[ek.I_GEAZ] + q[ek.I_DRTR]) % 360.0
-        out[k + 3] = np.degrees(q[ek.I_YAW])
-        # low-speed shaft torque: loads on the rotor (hub + blades) about the apex, along x_s
-        apex = w.P_pos[L["apex"]]
-        ed.cut_loads(L["hub_cm"], L["apex"] + 1, apex, p.masses, w.P_pos, w.P_acc, eF, eM, p.gravity, cut)
-        tot = cut[3:].copy()
-        ed.cut_loads(b0, L["n_points"], apex, p.masses, w.P_pos, w.P_acc, eF, eM, p.gravity, cut)
-        tot += cut[3:] + self._body_torques(p, w, vd, (3,))
-        out[k + 4] = w.R[ek.F_S][:, 0] @ tot / 1e3
-        k += 5
-        out[k] = q[ek.I_FA1] + q[ek.I_FA2]
-        out[k + 1] = q[ek.I_SS1] + q[ek.I_SS2]
-
-    _WHICH = {(1, 2, 3): np.array([1, 2, 3], np.int64), (3,): np.array([3], np.int64)}
-
-    def _body_torques(self, p, w, vd, which):
-        """Sum of -(I alpha + w x I w) of the rigid bodies ``which`` (indices in body_frame:
-        1 nacelle, 2 generator, 3 hub); elastic_step.body_torques."""
-        tot = np.zeros(3)
-        es.body_torques(self._WHICH[tuple(which)], p.body_frame, p.body_inertia, p.shaft_axis_n, p.gear_ratio,
-                        float(w.x_cached[self.n_dof + ek.I_GEAZ]), w.R, w.Jw, w.W, w.WB, vd, tot)
-        return tot
+        self._sync_loads(u, w)
+        pitch = u.get("blade_pitch")
+        er.record_channels(x.x, w.pitch if pitch is None else pitch, p.fb, p.ib, w.wb, out)
 
     def summary(self, p, x, w):
         return {"structure": p.summary}
@@ -563,7 +484,8 @@ def build_params(config: dict, context: Context):
                 shaft_axis_n=c1, K=K, C=C, q_neutral=q_neutral, body_scale=np.ones(body_frame.shape[0]),
                 scalars=[float(tilt), hub_cm, hub_rad, gear_ratio, g])
     dims = dict(n=n, nt=nt, nb=nb, nbn=nbn, npt=npt, tower0=layout["tower0"], tower_top=layout["tower_top"],
-                apex=layout["apex"], blade0=layout["blade0"], geaz_enabled=bool(enabled[ek.I_GEAZ]))
+                apex=layout["apex"], blade0=layout["blade0"], hub_cm=layout["hub_cm"], imu=layout["imu"],
+                geaz_enabled=bool(enabled[ek.I_GEAZ]))
     # beams as composite bodies in the mass matrix (elastic_dynamics.assemble_composite): frame,
     # kmax (frame columns), first point, count, first local column, local columns
     groups = [[ek.F_P, 6, t0, nt + 1, ek.I_FA1, 4]]

@@ -1,0 +1,221 @@
+"""ElastoDyn-named output channels of the flexible turbine (order of elastic_channels.ALL_CHANNELS)
+from the kinematics workspace, in one numba call on the packed buffers (ElasticTurbine.record).
+
+    platform   position - reference point, Tait-Bryan angles [deg], velocities, accelerations
+    tower base cut loads of all points above it (elastic_dynamics.cut_loads) plus the rotational
+               inertia of nacelle, generator and hub (:func:`body_torques`), in platform axes [kN, kN-m]
+    tower top  modal deflections, accelerations along the tower-top axes; nacelle IMU along x_s
+    blade 1    root moments in the coned root frame, tip deflections along x_c1 / y_c1
+    drivetrain rotor / generator speed [rpm], azimuth [deg, 0..360), yaw [deg], low-speed shaft
+               torque (rotor points + hub inertia about the apex, along x_s) [kN-m]
+
+Same terms in the same order as the former numpy implementation; the 3-term dot and matrix-vector
+products are plain left-to-right sums where numpy's BLAS fused multiply-adds (channels equal to a
+few ulp: tests/unit/structure/test_structure_elastic_record.py). Small helpers are inlined
+(numba IR): no per-call reference counting of their array arguments.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+from openfloat.modules.structure import elastic_dynamics as ed
+from openfloat.modules.structure import elastic_kinematics as ek
+from openfloat.modules.structure.elastic_pack import (FP, IH_APEX, IH_BLADE0, IH_FOFF, IH_HUB_CM, IH_IMU, IH_N,
+                                                      IH_NB, IH_NBN, IH_NBODY, IH_NPT, IH_NT, IH_TOP, IH_TOWER0,
+                                                      IP_OFF, S_GEAR, S_GRAVITY, S_HUB_RAD, WK, WK_OFF)
+from openfloat.modules.structure.elastic_step import ensure_kinematics
+
+# packed parameter / work indices (numba reads module-level ints as constants, not dicts)
+_SCAL, _MASS, _REF, _TBASE, _PHIFA, _PHISS, _BINER, _SHAFT = (FP[k] for k in (
+    "scalars", "masses", "reference_point", "tower_base", "phi_fa", "phi_ss", "body_inertia", "shaft_axis_n"))
+_O, _R, _JW, _W, _WB, _PPOS, _PJV, _PAB, _PACC, _VD, _XC = (WK[k] for k in (
+    "O", "R", "Jw", "W", "WB", "P_pos", "P_Jv", "P_ab", "P_acc", "vdot", "x_cached"))
+_EXTF, _EXTM, _RW, _LTF, _LTM, _LBF, _LBM, _LHF, _LHM, _LNF, _LNM = (WK[k] for k in (
+    "ext_f", "ext_m", "rec_work", "lt_f", "lt_m", "lb_f", "lb_m", "lh_f", "lh_m", "ln_f", "ln_m"))
+_DEG = 180.0 / np.pi          # np.degrees: x * (180 / pi)
+_NAC, _HUB, _NBODY_ROTOR = 1, 3, 4   # body indices (build_params: platform, nacelle, generator, hub)
+
+
+@numba.njit(cache=True, inline="always")
+def _v(b, o, a):
+    return b[o:o + a]
+
+
+@numba.njit(cache=True, inline="always")
+def _v2(b, o, a, c):
+    return b[o:o + a * c].reshape((a, c))
+
+
+@numba.njit(cache=True, inline="always")
+def _v3(b, o, a, c, d):
+    return b[o:o + a * c * d].reshape((a, c, d))
+
+
+@numba.njit(cache=True, inline="always")
+def _dot_col(R, fr, col, a):
+    """R[fr][:, col] . a (3-vectors)."""
+    return R[fr, 0, col] * a[0] + R[fr, 1, col] * a[1] + R[fr, 2, col] * a[2]
+
+
+@numba.njit(cache=True, inline="always")
+def body_torques(first, last, body_frame, body_inertia, shaft_axis_n, gear_ratio, gen_speed, R, Jw, W, WB, vd,
+                 work, out):
+    """out = sum over the rigid bodies first..last-1 (indices in body_frame: 1 nacelle, 2 generator,
+    3 hub) of -(I alpha + w x I w), inertial axes; the generator (frame -1) spins about the shaft
+    axis of the nacelle frame at gear_ratio x the generator azimuth speed. ``work`` (>= 21,) scratch."""
+    n = vd.shape[0]
+    for i in range(3):
+        out[i] = 0.0
+    I = work[:9].reshape((3, 3))
+    om, wb, al, ax = work[9:12], work[12:15], work[15:18], work[18:21]
+    for i in range(3):
+        ax[i] = 0.0
+    for bi in range(first, last):
+        fr = body_frame[bi]
+        gen = fr < 0
+        f = 2 if gen else fr
+        for i in range(3):
+            for j in range(3):
+                v = 0.0
+                for a in range(3):
+                    t = 0.0
+                    for b in range(3):
+                        t += body_inertia[bi, a, b] * R[f, j, b]
+                    v += R[f, i, a] * t
+                I[i, j] = v
+            om[i] = W[f, i]
+            wb[i] = WB[f, i]
+        rate = 0.0
+        if gen:
+            for i in range(3):
+                ax[i] = R[f, i, 0] * shaft_axis_n[0] + R[f, i, 1] * shaft_axis_n[1] + R[f, i, 2] * shaft_axis_n[2]
+            rate = gear_ratio * gen_speed
+            c0 = om[1] * ax[2] - om[2] * ax[1]
+            c1 = om[2] * ax[0] - om[0] * ax[2]
+            c2 = om[0] * ax[1] - om[1] * ax[0]
+            wb[0] += c0 * rate
+            wb[1] += c1 * rate
+            wb[2] += c2 * rate
+            for i in range(3):
+                om[i] += ax[i] * rate
+        for i in range(3):
+            s = 0.0
+            for k in range(n):
+                s += Jw[f, i, k] * vd[k]
+            if gen:
+                s += ax[i] * gear_ratio * vd[ek.I_GEAZ]
+            al[i] = s + wb[i]
+        h0 = I[0, 0] * om[0] + I[0, 1] * om[1] + I[0, 2] * om[2]
+        h1 = I[1, 0] * om[0] + I[1, 1] * om[1] + I[1, 2] * om[2]
+        h2 = I[2, 0] * om[0] + I[2, 1] * om[1] + I[2, 2] * om[2]
+        out[0] -= I[0, 0] * al[0] + I[0, 1] * al[1] + I[0, 2] * al[2] + (om[1] * h2 - om[2] * h1)
+        out[1] -= I[1, 0] * al[0] + I[1, 1] * al[1] + I[1, 2] * al[2] + (om[2] * h0 - om[0] * h2)
+        out[2] -= I[2, 0] * al[0] + I[2, 1] * al[1] + I[2, 2] * al[2] + (om[0] * h1 - om[1] * h0)
+
+
+@numba.njit(cache=True)
+def record_channels(x, pitch, fb, ib, wb, out):
+    """Fill ``out`` (41 channels) at state x and blade pitch (kinematics unless cached), with the
+    work vdot and the packed load inputs; refreshes the work point accelerations."""
+    ensure_kinematics(x, pitch, fb, ib, wb)
+    n, nt, nb, nbn, npt, nbody = ib[IH_N], ib[IH_NT], ib[IH_NB], ib[IH_NBN], ib[IH_NPT], ib[IH_NBODY]
+    t0, b0, top, apex = ib[IH_TOWER0], ib[IH_BLADE0], ib[IH_TOP], ib[IH_APEX]
+    nf, nmt, nmb = ek.F_C0 + 2 * nb, nt + 1, nb * (nbn + 1)
+    fo, wo = ib[IH_FOFF:IP_OFF], ib[WK_OFF:]
+    sc = _v(fb, fo[_SCAL], 5)
+    gear, g = sc[S_GEAR], sc[S_GRAVITY]
+    masses = _v(fb, fo[_MASS], npt)
+    ref, tbase = _v(fb, fo[_REF], 3), _v(fb, fo[_TBASE], 3)
+    phi_fa, phi_ss = _v2(fb, fo[_PHIFA], 2, nmt), _v2(fb, fo[_PHISS], 2, nmt)
+    body_frame = _v(ib, ib[IP_OFF + 2], nbody)
+    body_inertia, shaft = _v3(fb, fo[_BINER], nbody, 3, 3), _v(fb, fo[_SHAFT], 3)
+    act, nact = _v2(ib, ib[IP_OFF], npt, n), _v(ib, ib[IP_OFF + 1], npt)
+    O, R = _v2(wb, wo[_O], nf, 3), _v3(wb, wo[_R], nf, 3, 3)
+    Jw, W, WB = _v3(wb, wo[_JW], nf, 3, n), _v2(wb, wo[_W], nf, 3), _v2(wb, wo[_WB], nf, 3)
+    P_pos, P_Jv, P_ab = _v2(wb, wo[_PPOS], npt, 3), _v3(wb, wo[_PJV], npt, 3, n), \
+        _v2(wb, wo[_PAB], npt, 3)
+    P_acc, vd = _v2(wb, wo[_PACC], npt, 3), _v(wb, wo[_VD], n)
+    eF, eM = _v2(wb, wo[_EXTF], npt, 3), _v2(wb, wo[_EXTM], npt, 3)
+    work = _v(wb, wo[_RW], 40)
+    cut, tot, bt, pt = work[21:27], work[27:30], work[30:33], work[33:36]
+    gen_speed = _v(wb, wo[_XC], 2 * n)[n + ek.I_GEAZ]
+    q, v = x[:n], x[n:]
+    ed.point_accelerations(P_Jv, P_ab, act, nact, vd, P_acc)
+    for i in range(3):
+        out[i] = q[i] - ref[i]
+        out[3 + i] = q[3 + i] * _DEG
+        out[6 + i] = v[i]
+        out[9 + i] = v[3 + i] * _DEG
+        out[12 + i] = vd[i]
+        out[15 + i] = vd[3 + i] * _DEG
+    # external loads per point: node-wise tower and blade loads, hub loads at the apex, nacelle
+    # loads at the tower top
+    lt_f, lt_m = _v2(wb, wo[_LTF], nmt, 3), _v2(wb, wo[_LTM], nmt, 3)
+    lb_f, lb_m = _v2(wb, wo[_LBF], nmb, 3), _v2(wb, wo[_LBM], nmb, 3)
+    lh_f, lh_m = _v(wb, wo[_LHF], 3), _v(wb, wo[_LHM], 3)
+    ln_f, ln_m = _v(wb, wo[_LNF], 3), _v(wb, wo[_LNM], 3)
+    for ip in range(npt):
+        for i in range(3):
+            if t0 <= ip < t0 + nmt:
+                eF[ip, i], eM[ip, i] = lt_f[ip - t0, i], lt_m[ip - t0, i]
+            elif ip >= b0:
+                eF[ip, i], eM[ip, i] = lb_f[ip - b0, i], lb_m[ip - b0, i]
+            else:
+                eF[ip, i], eM[ip, i] = 0.0, 0.0
+    for i in range(3):
+        eF[apex, i] += lh_f[i]
+        eM[apex, i] += lh_m[i]
+        eF[top, i] += ln_f[i]
+        eM[top, i] += ln_m[i]
+    # tower base, platform axes
+    for i in range(3):
+        pt[i] = O[ek.F_P, i] + (R[ek.F_P, i, 0] * tbase[0] + R[ek.F_P, i, 1] * tbase[1] + R[ek.F_P, i, 2] * tbase[2])
+    ed.cut_loads(t0, npt, pt, masses, P_pos, P_acc, eF, eM, g, cut)
+    body_torques(_NAC, _NBODY_ROTOR, body_frame, body_inertia, shaft, gear, gen_speed, R, Jw, W, WB, vd,
+                 work, bt)
+    for i in range(3):
+        cut[3 + i] += bt[i]
+    for i in range(3):
+        out[18 + i] = _dot_col(R, ek.F_P, i, cut[:3]) / 1e3
+    for i in range(3):
+        out[21 + i] = _dot_col(R, ek.F_P, i, cut[3:]) / 1e3
+    # tower top and nacelle IMU
+    out[24] = q[ek.I_FA1] * phi_fa[0, nt] + q[ek.I_FA2] * phi_fa[1, nt]
+    out[25] = q[ek.I_SS1] * phi_ss[0, nt] + q[ek.I_SS2] * phi_ss[1, nt]
+    out[26] = _dot_col(R, ek.F_T, 0, P_acc[top])
+    out[27] = _dot_col(R, ek.F_T, 1, P_acc[top])
+    out[28] = _dot_col(R, ek.F_S, 0, P_acc[ib[IH_IMU]])
+    # blade 1 root (coned root frame) and tip deflection
+    fc = ek.F_C0
+    hub_rad = sc[S_HUB_RAD]
+    for i in range(3):
+        pt[i] = O[fc, i] + R[fc, i, 2] * hub_rad
+    ed.cut_loads(b0, b0 + nbn + 1, pt, masses, P_pos, P_acc, eF, eM, g, cut)
+    out[29] = _dot_col(R, fc, 0, cut[3:]) / 1e3
+    out[30] = _dot_col(R, fc, 1, cut[3:]) / 1e3
+    for i in range(3):
+        pt[i] = P_pos[b0 + nbn, i] - O[fc, i]
+    oop = _dot_col(R, fc, 0, pt)
+    out[31] = oop
+    out[32] = _dot_col(R, fc, 1, pt)
+    out[33] = oop
+    # drivetrain
+    rot_speed = v[ek.I_GEAZ] + v[ek.I_DRTR]
+    out[34] = rot_speed * 30.0 / np.pi
+    out[35] = v[ek.I_GEAZ] * gear * 30.0 / np.pi
+    out[36] = ((q[ek.I_GEAZ] + q[ek.I_DRTR]) * _DEG) % 360.0
+    out[37] = q[ek.I_YAW] * _DEG
+    # low-speed shaft torque: loads on the rotor (hub + blades) about the apex, along x_s
+    ed.cut_loads(ib[IH_HUB_CM], apex + 1, P_pos[apex], masses, P_pos, P_acc, eF, eM, g, cut)
+    for i in range(3):
+        tot[i] = cut[3 + i]
+    ed.cut_loads(b0, npt, P_pos[apex], masses, P_pos, P_acc, eF, eM, g, cut)
+    body_torques(_HUB, _NBODY_ROTOR, body_frame, body_inertia, shaft, gear, gen_speed, R, Jw, W, WB, vd,
+                 work, bt)
+    for i in range(3):
+        tot[i] += cut[3 + i] + bt[i]
+    out[38] = _dot_col(R, ek.F_S, 0, tot) / 1e3
+    out[39] = q[ek.I_FA1] + q[ek.I_FA2]
+    out[40] = q[ek.I_SS1] + q[ek.I_SS2]
