@@ -95,14 +95,17 @@ def add_frame_load(fr, ip, force, moment, P_Jv, Jw, f_out):
 
 @numba.njit(cache=True, inline="always")
 def point_accelerations(P_Jv, P_ab, act, nact, vdot, out):
-    """a_i = Jv_i vdot + a_b,i for every point."""
+    """a_i = Jv_i vdot + a_b,i for every point (the three components summed side by side: three
+    independent dependency chains, each in the order of the active columns)."""
     for ip in range(P_Jv.shape[0]):
-        for i in range(3):
-            s = P_ab[ip, i]
-            for ia in range(nact[ip]):
-                a = act[ip, ia]
-                s += P_Jv[ip, i, a] * vdot[a]
-            out[ip, i] = s
+        s0, s1, s2 = P_ab[ip, 0], P_ab[ip, 1], P_ab[ip, 2]
+        for ia in range(nact[ip]):
+            a = act[ip, ia]
+            va = vdot[a]
+            s0 += P_Jv[ip, 0, a] * va
+            s1 += P_Jv[ip, 1, a] * va
+            s2 += P_Jv[ip, 2, a] * va
+        out[ip, 0], out[ip, 1], out[ip, 2] = s0, s1, s2
 
 
 @numba.njit(cache=True, inline="always")

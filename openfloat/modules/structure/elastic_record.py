@@ -12,7 +12,8 @@ from the kinematics workspace, in one numba call on the packed buffers (ElasticT
 Same terms in the same order as the former numpy implementation; the 3-term dot and matrix-vector
 products are plain left-to-right sums where numpy's BLAS fused multiply-adds (channels equal to a
 few ulp: tests/unit/structure/test_structure_elastic_record.py). Small helpers are inlined
-(numba IR): no per-call reference counting of their array arguments.
+(numba IR): no per-call reference counting of their array arguments. Cache note: the inlined
+elastic_dynamics helpers are compiled into this file's cache: edit this file when they change.
 """
 
 from __future__ import annotations
