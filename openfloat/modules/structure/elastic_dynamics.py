@@ -26,7 +26,7 @@ import numba
 import numpy as np
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _add_point_mass(ip, m, gravity, act, nact, P_Jv, P_ab, M_out, f_out):
     """Kane terms of one mass point: M += m Jv^T Jv (upper triangle), f += Jv^T (-m (a_bias + g e_z))."""
     if m == 0.0:
@@ -298,7 +298,7 @@ def assemble_composite(q, u, gravity, masses, act, nact, P_pos, P_Jv, P_ab, O, J
                         i_geaz, K, C, q0, M_out, f_out, work)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _bodies_and_springs(q, u, body_frame, body_inertia, body_axis_scale, R, Jw, W, WB, gen_axis_n, gear_ratio,
                         i_geaz, K, C, q0, M_out, f_out, work):
     n = q.shape[0]
