@@ -32,6 +32,11 @@ Loads per unit length: fn = q c (cl cos phi + cd sin phi) along e_n, ft = q c (c
 cd cos phi) along e_t, m = q c^2 cm (nose-up positive) about +e_r, q = rho W^2/2,
 W^2 = (Vx (1-a))^2 + (Vy (1+a'))^2. Node loads = per-length loads x dr (trapezoid weights).
 
+Speed: the kernels allocate nothing and are compiled without numba's runtime (``_nrt=False``):
+with it, every inlined helper taking arrays (polar lookup, residual) increfs and decrefs each
+array per call, which was more than half of bem_rotor's time. An allocation added to them
+fails at compile time.
+
 Public API
 ----------
 - :func:`bem_rotor(...)` the kernel (see its docstring for the argument layout)
@@ -154,7 +159,7 @@ def _residual(phi, Vx, Vy, r, chord, theta, B, rtip, rhub, re, iaf, tip, hub, ta
     return R, a, ap, F
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def _brent(lo, hi, flo, fhi, Vx, Vy, r, chord, theta, B, rtip, rhub, re, iaf, tip, hub, tanind,
            aidrag, tidrag, p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre):
     """Brent's root finder on the residual in [lo, hi] (flo*fhi <= 0)."""
@@ -247,10 +252,18 @@ def _secant_from_guess(phi0, Vx, Vy, r, chord, theta, B, rtip, rhub, re, iaf, ti
     return phi0, a0, ap0, F0, 0
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def bem_node(Vx, Vy, r, chord, theta, B, rtip, rhub, re, iaf, tip, hub, tanind, aidrag, tidrag,
              p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, phi_guess=np.nan):
-    """Solve one blade element. Returns (phi, a, ap, F, ok); ok = 0 when no induction was
+    """Solve one blade element (:func:`_solve_node`, callable from Python)."""
+    return _solve_node(Vx, Vy, r, chord, theta, B, rtip, rhub, re, iaf, tip, hub, tanind, aidrag, tidrag,
+                       p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, phi_guess)
+
+
+@numba.njit(cache=True, inline="always")
+def _solve_node(Vx, Vy, r, chord, theta, B, rtip, rhub, re, iaf, tip, hub, tanind, aidrag, tidrag,
+                p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, phi_guess):
+    """Solve one blade element (inlined into :func:`bem_rotor`: no per-node array refcounting). Returns (phi, a, ap, F, ok); ok = 0 when no induction was
     solved (Vx or Vy ~ 0, reversed flow, or Prandtl factor 0) and phi = atan2(Vx, Vy).
 
     phi_guess (e.g. the previous time step's phi), if inside the momentum region, starts a
@@ -308,7 +321,7 @@ def bem_node(Vx, Vy, r, chord, theta, B, rtip, rhub, re, iaf, tip, hub, tanind, 
     return phi, a, ap, F, 1
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def bem_rotor(pos, frames, theta, chord, r_loc, dr, af_idx, v_wind, v_struct, hub_pos,
               shaft_axis, omega, v_disk, n_blades, rtip, rhub, rho, kin_visc, opts, skew_factor,
               p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off, logre, p_ua,
@@ -360,14 +373,21 @@ def bem_rotor(pos, frames, theta, chord, r_loc, dr, af_idx, v_wind, v_struct, hu
         out_rotor[j] = 0.0
     for b in range(nb):
         for i in range(nn):
-            en = frames[b, i, 0]
-            et = frames[b, i, 1]
-            er = frames[b, i, 2]
+            # scalars only (an array view per node costs its reference counting)
+            en0 = frames[b, i, 0, 0]
+            en1 = frames[b, i, 0, 1]
+            en2 = frames[b, i, 0, 2]
+            et0 = frames[b, i, 1, 0]
+            et1 = frames[b, i, 1, 1]
+            et2 = frames[b, i, 1, 2]
+            er0 = frames[b, i, 2, 0]
+            er1 = frames[b, i, 2, 1]
+            er2 = frames[b, i, 2, 2]
             w0 = v_wind[b, i, 0] - v_struct[b, i, 0]
             w1 = v_wind[b, i, 1] - v_struct[b, i, 1]
             w2 = v_wind[b, i, 2] - v_struct[b, i, 2]
-            Vx = w0 * en[0] + w1 * en[1] + w2 * en[2]
-            Vy = -(w0 * et[0] + w1 * et[1] + w2 * et[2])
+            Vx = w0 * en0 + w1 * en1 + w2 * en2
+            Vy = -(w0 * et0 + w1 * et1 + w2 * et2)
             r = r_loc[b, i]
             c = chord[b, i]
             th = theta[b, i]
@@ -375,17 +395,17 @@ def bem_rotor(pos, frames, theta, chord, r_loc, dr, af_idx, v_wind, v_struct, hu
             W0 = math.sqrt(Vx * Vx + Vy * Vy)
             re0 = W0 * c / kin_visc
             if induction:
-                phi, a, ap, F, ok = bem_node(Vx, Vy, r, c, th, B, rtip, rhub, re0, iaf, tip,
-                                             hub, tanind, aidrag, tidrag, p_alpha, p_cl, p_cd,
-                                             p_cm, tab_off, af_off, logre, phi_guess[b, i])
+                phi, a, ap, F, ok = _solve_node(Vx, Vy, r, c, th, B, rtip, rhub, re0, iaf, tip,
+                                                hub, tanind, aidrag, tidrag, p_alpha, p_cl, p_cd,
+                                                p_cm, tab_off, af_off, logre, phi_guess[b, i])
             else:
                 phi, a, ap, F, ok = math.atan2(Vx, Vy), 0.0, 0.0, 1.0, 0
             if ok == 1 and skew and chi0 > 1e-6 and a > 0.0:
                 # Pitt-Peters redistribution: azimuth of e_r (in-plane part) from the inflow
-                ern = er[0] * shaft_axis[0] + er[1] * shaft_axis[1] + er[2] * shaft_axis[2]
-                p0 = er[0] - ern * shaft_axis[0]
-                p1 = er[1] - ern * shaft_axis[1]
-                p2 = er[2] - ern * shaft_axis[2]
+                ern = er0 * shaft_axis[0] + er1 * shaft_axis[1] + er2 * shaft_axis[2]
+                p0 = er0 - ern * shaft_axis[0]
+                p1 = er1 - ern * shaft_axis[1]
+                p2 = er2 - ern * shaft_axis[2]
                 pn = math.sqrt(p0 * p0 + p1 * p1 + p2 * p2)
                 if pn > 1e-12 and vip > 1e-9:
                     cpsi = (p0 * vip0 + p1 * vip1 + p2 * vip2) / pn
@@ -422,37 +442,35 @@ def bem_rotor(pos, frames, theta, chord, r_loc, dr, af_idx, v_wind, v_struct, hu
                 fn = 0.0
                 ft = 0.0
                 mm = 0.0
-            on = out_node[b, i]
-            on[N_PHI] = phi
-            on[N_ALPHA] = alpha
-            on[N_A] = a
-            on[N_AP] = ap
-            on[N_W] = W
-            on[N_RE] = re
-            on[N_CL] = cl
-            on[N_CD] = cd
-            on[N_CM] = cm
-            on[N_FN] = fn
-            on[N_FT] = ft
-            on[N_M] = mm
-            on[N_F] = F
-            on[N_VX] = Vx
-            on[N_VY] = Vy
-            fx = fn * en[0] + ft * et[0]
-            fy = fn * en[1] + ft * et[1]
-            fz = fn * en[2] + ft * et[2]
+            out_node[b, i, N_PHI] = phi
+            out_node[b, i, N_ALPHA] = alpha
+            out_node[b, i, N_A] = a
+            out_node[b, i, N_AP] = ap
+            out_node[b, i, N_W] = W
+            out_node[b, i, N_RE] = re
+            out_node[b, i, N_CL] = cl
+            out_node[b, i, N_CD] = cd
+            out_node[b, i, N_CM] = cm
+            out_node[b, i, N_FN] = fn
+            out_node[b, i, N_FT] = ft
+            out_node[b, i, N_M] = mm
+            out_node[b, i, N_F] = F
+            out_node[b, i, N_VX] = Vx
+            out_node[b, i, N_VY] = Vy
+            fx = fn * en0 + ft * et0
+            fy = fn * en1 + ft * et1
+            fz = fn * en2 + ft * et2
             # nose-up positive about +e_r: (e_n, -e_t, e_r) is AeroDyn's right-handed local
             # frame (x normal, y to the trailing edge, z spanwise), moment(3) = cm q c^2
-            mx = mm * er[0]
-            my = mm * er[1]
-            mz = mm * er[2]
-            of = out_force[b, i]
-            of[0] = fx
-            of[1] = fy
-            of[2] = fz
-            of[3] = mx
-            of[4] = my
-            of[5] = mz
+            mx = mm * er0
+            my = mm * er1
+            mz = mm * er2
+            out_force[b, i, 0] = fx
+            out_force[b, i, 1] = fy
+            out_force[b, i, 2] = fz
+            out_force[b, i, 3] = mx
+            out_force[b, i, 4] = my
+            out_force[b, i, 5] = mz
             d = dr[b, i]
             rx = pos[b, i, 0] - hub_pos[0]
             ry = pos[b, i, 1] - hub_pos[1]
