@@ -10,7 +10,9 @@ nodes: 25-43 numba arguments each) against the fused kernels on the packed buffe
   * kernels of one structural evaluation (kinematics + mass matrix/forces/loads + meshes + solve),
   * one module evaluation as the glue makes it per right-hand side (calc_output, mass_and_forces,
     solve),
-  * one full Simulation.rhs (structure alone) and one rk4 step (4 rhs).
+  * one full Simulation.rhs (structure alone) and one rk4 step (4 rhs),
+  * ElasticTurbine.record (41 channels, once per committed step): the fused kernel
+    (elastic_record) against the former numpy implementation (tests/unit/structure/record_reference).
 Target: the structure evaluation under 50 microseconds.
 
     python benchmarks/bench_structure_step.py
@@ -45,7 +47,11 @@ def ab(fns: dict, n=500, rounds=15):
 
 
 def main():
+    import sys
     from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1]))     # the tests package (record reference)
+    from tests.unit.structure.record_reference import record_reference
 
     from openfloat.glue.simulation import Simulation
     from openfloat.glue.solve import solve_enabled
@@ -53,6 +59,7 @@ def main():
     from openfloat.modules.structure import elastic_dynamics as ed
     from openfloat.modules.structure import elastic_kinematics as ek
     from openfloat.modules.structure import elastic_step as es
+    from openfloat.modules.structure.elastic_channels import ALL_CHANNELS as ALL
 
     raw = {"openfloat": 1, "simulation": {"dt": 0.01, "t_max": 1.0, "integrator": "rk4"},
            "structure": {"model": "elastic",
@@ -145,17 +152,23 @@ def main():
     r = ab({"legacy": legacy, "fused": fused})
     parts = ab({"kin": kin_only, "mesh": meshes_only, "dyn": dyn_only, "solve": solve_only})
     glue = ab({"module": module_eval, "rhs": rhs}, n=300)
-    med = {k2: float(np.median(v)) for d in (r, parts, glue) for k2, v in d.items()}
-    best = {k2: float(np.min(v)) for d in (r, parts, glue) for k2, v in d.items()}
+    out_new, out_old = np.zeros(len(ALL)), np.zeros(len(ALL))
+    rec = ab({"rec_old": lambda: record_reference(u, p, st.x, w, out_old),
+              "rec_new": lambda: m.record(0.0, u, None, p, st.x, w, out_new)}, n=300)
+    med = {k2: float(np.median(v)) for d in (r, parts, glue, rec) for k2, v in d.items()}
+    best = {k2: float(np.min(v)) for d in (r, parts, glue, rec) for k2, v in d.items()}
     print("                                    median      best   [us]")
     for label, key in (("kinematics (fused call)", "kin"), ("motion meshes", "mesh"),
                        ("mass matrix + forces + loads", "dyn"), ("solve (22 DOFs)", "solve"),
                        ("structure step, unfused kernels", "legacy"), ("structure step, fused kernels", "fused"),
-                       ("module evaluation (glue calls)", "module"), ("Simulation.rhs (structure only)", "rhs")):
+                       ("module evaluation (glue calls)", "module"), ("Simulation.rhs (structure only)", "rhs"),
+                       ("record, former numpy", "rec_old"), ("record, fused kernel", "rec_new")):
         print(f"{label:34s} {med[key]:8.1f}  {best[key]:8.1f}")
     print(f"fused / unfused (median of interleaved runs): {med['fused'] / med['legacy']:.2f}; "
           f"target 50 us: fused step ratio {med['fused'] / 50:.2f}, module evaluation {med['module'] / 50:.2f}")
-    print(f"rk4 step ~ {4 * med['rhs']:.0f} us (4 rhs)")
+    print(f"rk4 step ~ {4 * med['rhs']:.0f} us (4 rhs); record fused / numpy {med['rec_new'] / med['rec_old']:.2f} "
+          f"(max channel difference {np.max(np.abs(out_new - out_old) / np.maximum(np.abs(out_old), 1.0)):.1e}, "
+          f"relative to max(|channel|, 1))")
 
 
 if __name__ == "__main__":

@@ -11,9 +11,9 @@ Kinematics, meshes and loads use the same terms in the same order as the unfused
 differences, O(points x DOFs) instead of O(points x DOFs^2)). Removed as well: the per-call
 cost of 25-43 numba arguments and the Python glue between the calls.
 
-Cache note (the elastic_dynamics helpers are inlined into dynamics): numba keys a cached kernel on the hash of its own file, so a change of a callee in
-elastic_kinematics / elastic_dynamics needs an edit here too (touching the file is not enough);
-the same holds for elastic_record, which calls ensure_kinematics.
+Cache note: numba keys a cached kernel on the hash of its own file, so a change of a callee in
+elastic_kinematics / elastic_dynamics (inlined or not) needs an edit here too (touching the file
+is not enough); the same holds for elastic_record, which calls ensure_kinematics.
 """
 
 from __future__ import annotations
