@@ -16,7 +16,7 @@ import numpy as np
 from openfloat.io import rosco_data
 from timing import best_of
 from openfloat.io.aerodyn import read_aerodyn
-from openfloat.modules.aero.bem import (N_ALPHA, N_PHI, N_RE, N_W, PITT_PETERS, bem_rotor,
+from openfloat.modules.aero.bem import (N_ALPHA, N_PHI0, N_RE, N_W, PITT_PETERS, bem_rotor,
                                         default_options)
 from openfloat.modules.aero.rotor_geometry import rigid_rotor_nodes, shaft_axis
 from openfloat.modules.aero.steady import BemWorkspace, rotor_from_aerodyn
@@ -72,7 +72,7 @@ def main() -> int:
     ua()
     t_cold = best_of(bem, 2000)
     # time stepping: last step's phi as the starting bracket (wind changed by 1 %)
-    ws.phi_guess[:] = ws.node[..., N_PHI]
+    ws.phi_guess[:] = ws.node[..., N_PHI0]
     ws.wind[..., 0] = 1.01 * U
     t_bem = best_of(bem, 2000)
     t_ua = best_of(ua, 2000)

@@ -61,9 +61,10 @@ from .unsteady import UA_NONE, ua_coefs
  OPT_USECM) = range(9)
 N_OPT = 9
 # per-node output columns
+# (N_PHI0: phi of the residual's root, before the skew correction; the warm start's guess)
 (N_PHI, N_ALPHA, N_A, N_AP, N_W, N_RE, N_CL, N_CD, N_CM, N_FN, N_FT, N_M, N_F, N_VX,
- N_VY) = range(15)
-N_NODE_OUT = 15
+ N_VY, N_PHI0) = range(16)
+N_NODE_OUT = 16
 # rotor output entries
 R_FX, R_FY, R_FZ, R_MX, R_MY, R_MZ, R_THRUST, R_TORQUE, R_POWER = range(9)
 N_ROTOR_OUT = 9
@@ -339,7 +340,7 @@ def bem_rotor(pos, frames, theta, chord, r_loc, dr, af_idx, v_wind, v_struct, hu
       opts (N_OPT,) int64 (see default_options); skew_factor (15 pi/32 for Pitt-Peters);
       p_* the PackedPolars arrays; ua_x (nb,nn,4) UA states (read only); alpha_prev (nb,nn)
       alpha of the previous step and dt_ua > 0 for the alpha-rate term (dt_ua <= 0: none);
-      phi_guess (nb,nn) starting guesses for phi (e.g. last step's out_node[..., N_PHI]; NaN
+      phi_guess (nb,nn) starting guesses for phi (e.g. last step's out_node[..., N_PHI0]; NaN
       for a cold start; the solution does not depend on it beyond the solver tolerance).
     Outputs:
       out_node (nb,nn,N_NODE_OUT) columns N_*; out_force (nb,nn,6) force and moment per unit
@@ -400,6 +401,7 @@ def bem_rotor(pos, frames, theta, chord, r_loc, dr, af_idx, v_wind, v_struct, hu
                                                 p_cm, tab_off, af_off, logre, phi_guess[b, i])
             else:
                 phi, a, ap, F, ok = math.atan2(Vx, Vy), 0.0, 0.0, 1.0, 0
+            phi_root = phi
             if ok == 1 and skew and chi0 > 1e-6 and a > 0.0:
                 # Pitt-Peters redistribution: azimuth of e_r (in-plane part) from the inflow
                 ern = er0 * shaft_axis[0] + er1 * shaft_axis[1] + er2 * shaft_axis[2]
@@ -457,6 +459,7 @@ def bem_rotor(pos, frames, theta, chord, r_loc, dr, af_idx, v_wind, v_struct, hu
             out_node[b, i, N_F] = F
             out_node[b, i, N_VX] = Vx
             out_node[b, i, N_VY] = Vy
+            out_node[b, i, N_PHI0] = phi_root
             fx = fn * en0 + ft * et0
             fy = fn * en1 + ft * et1
             fz = fn * en2 + ft * et2

@@ -629,7 +629,7 @@ class AeroModule(Module):
         xd.U_now[:] = node[..., _bem.N_W]
         xd.re_now[:] = node[..., _bem.N_RE]
         xd.t_now = t
-        w.ws.phi_guess[:] = node[..., _bem.N_PHI]
+        w.ws.phi_guess[:] = node[..., _bem.N_PHI0]   # the root (not the skew-corrected phi)
         if not xd.ready:
             xd.alpha_prev[:] = xd.alpha_now
             xd.U_prev[:] = xd.U_now

@@ -195,6 +195,29 @@ def test_skew_correction_sign_and_magnitude_in_yaw(rotor):
     assert opp.node[0, i, N_A] < opp_off.node[0, i, N_A]
 
 
+def test_root_phi_column_is_the_residual_root_before_skew(rotor):
+    """N_PHI0 (the warm start's guess) is the BEM root: the no-skew phi and a zero of the
+    residual; N_PHI carries the Pitt-Peters correction on top of it."""
+    yaw = math.radians(30.0)
+    on = _kernel_call(rotor, yaw=yaw, azimuth=math.pi / 2)
+    off = _kernel_call(rotor, yaw=yaw, azimuth=math.pi / 2, skew=False)
+    g, pp = rotor.geometry, rotor.polars
+    inner = slice(1, g.n_nodes - 1)
+    np.testing.assert_array_equal(on.node[:, inner, bem.N_PHI0], off.node[:, inner, N_PHI])
+    assert np.all(np.abs(on.node[:, inner, N_PHI] - on.node[:, inner, bem.N_PHI0]) > 1e-6)
+    for b in range(3):
+        for i in range(1, g.n_nodes - 1):
+            nd = on.node[b, i]
+            Vx, Vy = nd[N_VX], nd[N_VY]
+            re = math.hypot(Vx, Vy) * on.chord[b, i] / rotor.kin_visc
+            opts = default_options()
+            R = bem._residual(nd[bem.N_PHI0], Vx, Vy, on.r_loc[b, i], on.chord[b, i], on.theta[b, i], 3.0,
+                              g.rtip, g.hub_radius, re, on.af_idx[b, i], True, True, bool(opts[bem.OPT_TANIND]),
+                              bool(opts[bem.OPT_AIDRAG]), bool(opts[bem.OPT_TIDRAG]), pp.alpha, pp.cl, pp.cd,
+                              pp.cm, pp.tab_off, pp.af_off, pp.logre)[0]
+            assert abs(R) < 1e-7
+
+
 def test_skew_from_shaft_tilt_loads_top_of_rotor_more_induction(rotor):
     """ElastoDyn ShftTilt = -5 deg (hub up): in-plane inflow points up, the top blade sees more
     induction than the bottom blade."""
