@@ -27,8 +27,10 @@ from openfloat.core.contract import Context, Module, StructuralModule
 from openfloat.core.errors import DeckError, SimulationDiverged
 from openfloat.core.mesh import LoadMesh, extrapolate_motion, transfer_loads_to_point
 from openfloat.glue.integrators import make_integrator
-from openfloat.glue.solve import first_out_of_bounds, solve_enabled, subtract_congruence
+from openfloat.glue.solve import first_out_of_bounds, solve_enabled, store_point_load, subtract_congruence
 from openfloat.glue.registry import EVALUATION_ORDER, module_class
+
+_COPY_NODES, _ADD_NODES, _TO_POINT = range(3)     # how a load output reaches its structural input
 
 
 @dataclass
@@ -48,6 +50,7 @@ class ModuleSlot:
     motion_links: list = field(default_factory=list)  # (input port, structural output port)
     array_links: list = field(default_factory=list)   # (input port, producer slot, producer output port)
     array_outputs: tuple = ()                          # names of the array (signal) output ports
+    load_plan: list = field(default_factory=list)     # (output port, transfer op, input port, point of)
     has_update: bool = False
     has_commit: bool = False
     held: bool = False        # outputs held over the step (simulation.hold_within_step)
@@ -161,6 +164,7 @@ class Simulation:
         self._target_ports = sorted({link[1] for slot in self.loaders for link in slot.load_links})
         self._point_ports = [name for name in self._target_ports if st.u[name].n_nodes == 1]
         self._point_loads = {name: np.zeros(6) for name in self._load_ports}
+        self._plan_load_transfer()
         self._acc_jac = {name: np.zeros((6, 6)) for name in self._load_ports}
         identity = getattr(st.module, "load_port_jacobian_is_identity", None)
         self._identity_jac = {name: bool(identity(name, st.p)) if identity else False for name in self._load_ports}
@@ -172,6 +176,27 @@ class Simulation:
         self._enabled = np.ascontiguousarray(st.module.enabled_dofs(st.p), dtype=np.bool_)
         limits = st.module.state_limits(st.p) if hasattr(st.module, "state_limits") else None
         self._limits = np.zeros(0) if limits is None else np.ascontiguousarray(limits, dtype=float)
+
+    def _plan_load_transfer(self) -> None:
+        """Per load module, how each load output reaches its structural input (fixed by the wiring):
+        the first node-by-node contribution to an input is copied and later ones added; point
+        transfers accumulate into a 6-vector per single-node input, stored into it at the end."""
+        st = self.structure
+        seen = set()
+        for slot in self.loaders:
+            slot.load_plan = []
+            for oport, dst, nodewise, point_of in slot.load_links:
+                if nodewise:
+                    op = _ADD_NODES if dst in seen else _COPY_NODES
+                    seen.add(dst)
+                elif st.u[dst].n_nodes == 1:
+                    op = _TO_POINT
+                else:
+                    raise DeckError(f"module '{slot.section}' output '{oport}' has {slot.y[oport].n_nodes} nodes and "
+                                    f"cannot be mapped onto the structure's '{dst}' ({st.u[dst].n_nodes} nodes)",
+                                    file=str(self.deck.file), key=slot.section,
+                                    expected=f"{st.u[dst].n_nodes} nodes (node by node) or a single-node input")
+                slot.load_plan.append((oport, op, dst, point_of))
 
     def _wire_arrays(self) -> None:
         """Array ports (control signals, wind, ...) connect an input to the output of the same name
@@ -253,13 +278,9 @@ class Simulation:
         st_y = stm.calc_output(t, st.u, st.p, st.x, st.w)
         st_u = st.u
         point_loads = self._point_loads
-        acc_jac = self._acc_jac
-        for name in self._target_ports:
-            lm = st_u[name]
-            lm.force.fill(0.0)
-            lm.moment.fill(0.0)
+        for name in self._point_ports:
             point_loads[name].fill(0.0)
-        jac_ports = []
+        jac = {}
         for slot in self.loaders:
             if (slot.held and not commit) or slot.section in keep:
                 out = slot.y                  # loose coupling (outputs of the committed step) or unchanged
@@ -268,38 +289,46 @@ class Simulation:
                     slot.u[name] = producer.y[src]
                 out = slot.module.calc_output(t, slot.u, slot.p, slot.x, slot.w)
                 slot.y = out
-            for oport, dst, nodewise, point_of in slot.load_links:
+            for oport, op, dst, point_of in slot.load_plan:
                 lm = out[oport]
-                if nodewise:
-                    st_u[dst].force += lm.force
-                    st_u[dst].moment += lm.moment
-                else:
+                if op == _TO_POINT:
                     transfer_loads_to_point(lm.position, lm.force, lm.moment, st_y[point_of].position[0],
                                             point_loads[dst])
-                if lm.acc_jacobian is not None:
-                    if dst not in jac_ports:
-                        jac_ports.append(dst)
-                        acc_jac[dst][:] = lm.acc_jacobian
+                elif op == _COPY_NODES:
+                    target = st_u[dst]
+                    np.copyto(target.force, lm.force)
+                    np.copyto(target.moment, lm.moment)
+                else:
+                    target = st_u[dst]
+                    target.force += lm.force
+                    target.moment += lm.moment
+                A = lm.acc_jacobian
+                if A is not None:
+                    if dst not in jac:
+                        jac[dst] = A
                     else:
-                        acc_jac[dst] += lm.acc_jacobian
+                        if jac[dst] is not self._acc_jac[dst]:
+                            np.copyto(self._acc_jac[dst], jac[dst])
+                            jac[dst] = self._acc_jac[dst]
+                        jac[dst] += A
         for name in self._point_ports:
             target = st_u[name]
-            acc6 = point_loads[name]
-            target.force[0] += acc6[:3]
-            target.moment[0] += acc6[3:]
+            store_point_load(point_loads[name], target.force, target.moment)
         M, f = stm.mass_and_forces(t, st_u, st.p, st.x, st.w)
-        M_eff = self._M_eff
-        M_eff[:] = M
-        for name in jac_ports:
-            if self._identity_jac[name]:
-                M_eff -= acc_jac[name]
-            else:
-                subtract_congruence(M_eff, stm.load_port_jacobian(name, st.p, st.x, st.w), acc_jac[name])
+        M_eff = M
+        if jac:
+            M_eff = self._M_eff
+            np.copyto(M_eff, M)
+            for name, A in jac.items():
+                if self._identity_jac[name]:
+                    M_eff -= A
+                else:
+                    subtract_congruence(M_eff, stm.load_port_jacobian(name, st.p, st.x, st.w), A)
         vdot = self._vdot
         if not solve_enabled(M_eff, f, self._enabled, self._solve_work, vdot):
             raise SimulationDiverged(time=t, module=st.section, state="mass matrix", value="singular",
                                      detail="the structural mass matrix with added mass is singular")
-        st.w.vdot[:] = vdot
+        np.copyto(st.w.vdot, vdot)
         if commit:
             stm.calc_output(t, st_u, st.p, st.x, st.w)   # motion meshes now carry the solved accelerations
         n = stm.n_dof

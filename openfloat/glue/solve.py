@@ -53,6 +53,14 @@ def solve_enabled(M, f, enabled, work, out):
 
 
 @numba.njit(cache=True)
+def store_point_load(load6, force, moment):
+    """force[0] = load6[:3], moment[0] = load6[3:] (a point load into a single-node load mesh)."""
+    for i in range(3):
+        force[0, i] = load6[i]
+        moment[0, i] = load6[3 + i]
+
+
+@numba.njit(cache=True)
 def subtract_congruence(M, J, A):
     """M -= J^T A J in place (J (m, n), A (m, m)): acceleration Jacobians of a load port moved
     into the structural mass matrix. Columns of J that are exactly zero are skipped."""
