@@ -25,6 +25,19 @@ from __future__ import annotations
 import numba
 import numpy as np
 
+# Scratch layout of the ``work`` argument of assemble / assemble_composite (no allocation inside:
+# the kernels are compiled without numba's runtime, ``_nrt=False``): rigid bodies (Jb, IJ: 3 x n
+# each; Fz, Iw, Rf, wv, wbv: 27), then the composite-body sums (S, SF, SDF, Th, Lam, Gam, Mll, fl:
+# 138; Cm, ThB: 3 x n each).
+_BODY_FIXED = 27
+_GROUP_FIXED = 138
+
+
+@numba.njit(cache=True, inline="always")
+def dyn_work_size(n):
+    """Floats of scratch the assembly kernels carve from their work argument (n DOFs)."""
+    return 12 * n + _BODY_FIXED + _GROUP_FIXED
+
 
 @numba.njit(cache=True, inline="always")
 def _add_point_mass(ip, m, gravity, act, nact, P_Jv, P_ab, M_out, f_out):
@@ -44,7 +57,7 @@ def _add_point_mass(ip, m, gravity, act, nact, P_Jv, P_ab, M_out, f_out):
             M_out[a, b] += m * (ja0 * P_Jv[ip, 0, b] + ja1 * P_Jv[ip, 1, b] + ja2 * P_Jv[ip, 2, b])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def assemble(q, u, gravity, masses, act, nact, P_Jv, P_ab,
              body_frame, body_inertia, body_axis_scale, R, Jw, W, WB,
              gen_axis_n, gear_ratio, i_geaz,
@@ -53,9 +66,12 @@ def assemble(q, u, gravity, masses, act, nact, P_Jv, P_ab,
 
     masses (np,) with act (np, maxa)/nact (np,) the DOF columns each point depends on;
     bodies: body_frame (nb,) frame index (-1 = generator: nacelle frame plus gear_ratio times the
-    generator azimuth about gen_axis_n), body_inertia (nb, 3, 3) in the frame's axes."""
+    generator azimuth about gen_axis_n), body_inertia (nb, 3, 3) in the frame's axes;
+    work (>= dyn_work_size(n),) scratch."""
     n = q.shape[0]
     npts = masses.shape[0]
+    if work.shape[0] < dyn_work_size(n):
+        raise ValueError("assemble: work array shorter than dyn_work_size(n)")
     for a in range(n):
         f_out[a] = 0.0
         for b in range(n):
@@ -67,7 +83,7 @@ def assemble(q, u, gravity, masses, act, nact, P_Jv, P_ab,
                         i_geaz, K, C, q0, M_out, f_out, work)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def add_point_loads(first, force, moment, P_Jv, P_Jw, act, nact, with_moment, f_out):
     """f += Jv^T F (+ Jw^T M) for nodes first .. first + len(force) - 1 (node-wise loads)."""
     for j in range(force.shape[0]):
@@ -84,7 +100,7 @@ def add_point_loads(first, force, moment, P_Jv, P_Jw, act, nact, with_moment, f_
             f_out[a] += s
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def add_frame_load(fr, ip, force, moment, P_Jv, Jw, f_out):
     """f += Jv_point^T F + Jw_frame^T M (a 1-node load at point ip of frame fr)."""
     n = f_out.shape[0]
@@ -132,7 +148,7 @@ def cut_loads(first, last, point, masses, P_pos, P_acc, ext_force, ext_moment, g
         out[5] += r0 * F1 - r1 * F0 + ext_moment[ip, 2]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def fill_meshes(P_pos, P_R, P_vel, P_w, P_Jv, P_Jw, P_ab, act, nact, vdot, P_acc,
                 O, R, V, W, Jw, WB, first, count, node_pos, node_R, node_vel, node_w, node_acc, node_alpha,
                 with_acc):
@@ -157,7 +173,7 @@ def fill_meshes(P_pos, P_R, P_vel, P_w, P_Jv, P_Jw, P_ab, act, nact, vdot, P_acc
                 node_R[j, i, k] = P_R[ip, i, k]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def fill_frame_node(fr, ip, O, R, W, Jw, WB, P_pos, P_vel, P_acc, vdot,
                     pos, Rn, vel, w, acc, alpha):
     """1-node mesh at point ip with the orientation and angular motion of frame fr."""
@@ -175,7 +191,7 @@ def fill_frame_node(fr, ip, O, R, W, Jw, WB, P_pos, P_vel, P_acc, vdot,
             Rn[0, i, k] = R[fr, i, k]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def assemble_composite(q, u, gravity, masses, act, nact, P_pos, P_Jv, P_ab, O, Jv, groups, singles,
                        body_frame, body_inertia, body_axis_scale, R, Jw, W, WB,
                        gen_axis_n, gear_ratio, i_geaz, K, C, q0, M_out, f_out, work):
@@ -193,8 +209,10 @@ def assemble_composite(q, u, gravity, masses, act, nact, P_pos, P_Jv, P_ab, O, J
 
     O(points x columns) instead of O(points x columns^2). groups (ng, 6): frame, kmax, first
     point, count, first local column, number of local columns; ``singles``: the other points
-    (summed directly)."""
+    (summed directly); work (>= dyn_work_size(n),) scratch."""
     n = q.shape[0]
+    if work.shape[0] < dyn_work_size(n):
+        raise ValueError("assemble_composite: work array shorter than dyn_work_size(n)")
     for a in range(n):
         f_out[a] = 0.0
         for b in range(n):
@@ -202,16 +220,17 @@ def assemble_composite(q, u, gravity, masses, act, nact, P_pos, P_Jv, P_ab, O, J
     for s_ in range(singles.shape[0]):
         ip = singles[s_]
         _add_point_mass(ip, masses[ip], gravity, act, nact, P_Jv, P_ab, M_out, f_out)
-    S = np.empty(3)
-    SF = np.empty(3)
-    SDF = np.empty(3)
-    Th = np.empty((3, 3))
-    Lam = np.empty((3, 8))
-    Gam = np.empty((3, 8))
-    Mll = np.empty((8, 8))
-    fl = np.empty(8)
-    Cm = np.empty((3, n))
-    ThB = np.empty((3, n))
+    g0 = 6 * n + _BODY_FIXED   # after the scratch of _bodies_and_springs
+    S = work[g0:g0 + 3]
+    SF = work[g0 + 3:g0 + 6]
+    SDF = work[g0 + 6:g0 + 9]
+    Th = work[g0 + 9:g0 + 18].reshape((3, 3))
+    Lam = work[g0 + 18:g0 + 42].reshape((3, 8))
+    Gam = work[g0 + 42:g0 + 66].reshape((3, 8))
+    Mll = work[g0 + 66:g0 + 130].reshape((8, 8))
+    fl = work[g0 + 130:g0 + 138]
+    Cm = work[g0 + 138:g0 + 138 + 3 * n].reshape((3, n))
+    ThB = work[g0 + 138 + 3 * n:g0 + 138 + 6 * n].reshape((3, n))
     for g in range(groups.shape[0]):
         fr, kmax, p0, cnt, c0, nl = groups[g, 0], groups[g, 1], groups[g, 2], groups[g, 3], groups[g, 4], groups[g, 5]
         mt = 0.0
@@ -302,13 +321,14 @@ def assemble_composite(q, u, gravity, masses, act, nact, P_pos, P_Jv, P_ab, O, J
 def _bodies_and_springs(q, u, body_frame, body_inertia, body_axis_scale, R, Jw, W, WB, gen_axis_n, gear_ratio,
                         i_geaz, K, C, q0, M_out, f_out, work):
     n = q.shape[0]
-    Fz = np.empty(3)
-    Jb = work[:3 * n].reshape(3, n)
-    Iw = np.empty((3, 3))
-    Rf = np.empty((3, 3))
-    wv = np.empty(3)
-    wbv = np.empty(3)
-    IJ = np.empty((3, n))
+    Jb = work[:3 * n].reshape((3, n))
+    IJ = work[3 * n:6 * n].reshape((3, n))
+    b0 = 6 * n
+    Fz = work[b0:b0 + 3]
+    Iw = work[b0 + 3:b0 + 12].reshape((3, 3))
+    Rf = work[b0 + 12:b0 + 21].reshape((3, 3))
+    wv = work[b0 + 21:b0 + 24]
+    wbv = work[b0 + 24:b0 + 27]
     for bi in range(body_frame.shape[0]):
         fr = body_frame[bi]
         scale = body_axis_scale[bi]

@@ -49,12 +49,15 @@ from openfloat.core.frames import rotation_matrix_into as tait_bryan  # R = Rz R
 # The per-frame and per-node helpers are inlined into ``kinematics`` (numba IR, inline="always"):
 # the same operations in the same order (identical results) without the call and the reference
 # counting of their ~15 array arguments at each of the ~170 calls (kinematics 1.35x faster).
+# ``kinematics`` allocates nothing (scratch carved from its work argument, DOF columns as tuples)
+# and is compiled without numba's runtime (``_nrt=False``): no reference counting of the views.
 
 I_PTFM = 0
 I_FA1, I_FA2, I_SS1, I_SS2 = 6, 7, 8, 9
 I_YAW, I_GEAZ, I_DRTR, I_BLADE = 10, 11, 12, 13
 
 F_P, F_T, F_N, F_S, F_H, F_C0 = 0, 1, 2, 3, 4, 5
+KIN_WORK = 82  # floats of scratch ``kinematics`` carves from its work argument
 
 
 def n_dof_for(n_blades: int) -> int:
@@ -263,7 +266,7 @@ def _node_rotation(f, ip, sx, sy, cx, cy, ncol, R, Jw, W, P_R, P_Jw, P_w, Rtmp, 
         P_R[ip, i, 2] = r0 * t02 + r1 * t12 + r2 * t22
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def kinematics(q, u, pitch,
                ref_point, tower_base, tw_h, phi_fa, dphi_fa, ax_fa, phi_ss, dphi_ss, ax_ss,
                ptfm_cm, nac_cm, apex_n, imu_n, tilt, hub_cm, blade_az, precone, hub_rad, bl_r,
@@ -275,24 +278,27 @@ def kinematics(q, u, pitch,
     tower arrays (modes, nodes + top): phi/dphi (2, nt+1), ax (2, 2, nt+1); blade arrays
     (blades, modes 3, nodes + tip): oop/ip_ (out-of-plane / in-plane twisted shapes),
     doop/dip (their slopes), ax_bl (blades, 3, 3, nodes+1); bl_r (nodes + tip,) span from
-    the root. ``work`` (>= 64,) scratch."""
+    the root. ``work`` (>= KIN_WORK,) scratch (zeroed and overwritten)."""
     n = q.shape[0]
     nt = tw_h.shape[0] - 1
     nbl = blade_az.shape[0]
     nbn = bl_r.shape[0] - 1
-    tmp3 = np.empty((3, 3))
-    Rtmp = np.empty((3, 3))
-    Rtmp2 = np.empty((3, 3))
-    Rc = np.empty((3, 3))
-    d = np.empty(3)
-    dd = np.zeros((3, 3))
-    cols = np.empty(4, np.int64)
-    vrel = np.empty(3)
-    brel = np.zeros(3)
-    sx = np.zeros(8)
-    sy = np.zeros(8)
-    cx = np.empty(4, np.int64)
-    cy = np.empty(4, np.int64)
+    # scratch carved from ``work`` (no allocation: compiled without numba's runtime)
+    if work.shape[0] < KIN_WORK:
+        raise ValueError("kinematics: work array shorter than KIN_WORK")
+    for i in range(KIN_WORK):
+        work[i] = 0.0
+    tmp3 = work[0:9].reshape((3, 3))
+    Rtmp = work[9:18].reshape((3, 3))
+    Rtmp2 = work[18:27].reshape((3, 3))
+    Rc = work[27:36].reshape((3, 3))
+    dd = work[36:45].reshape((3, 3))
+    dd4 = work[45:57].reshape((3, 4))
+    d = work[57:60]
+    vrel = work[60:63]
+    brel = work[63:66]
+    sx = work[66:74]
+    sy = work[74:82]
     # ---- platform frame ------------------------------------------------------------------
     for i in range(3):
         O[F_P, i] = q[i]
@@ -308,7 +314,7 @@ def kinematics(q, u, pitch,
         Jv[F_P, i, i] = 1.0
         Jw[F_P, i, 3 + i] = 1.0
     # platform CM (point 0)
-    cols[0] = 0
+    cols = (0, 0, 0, 0)
     brel[0] = 0.0
     brel[1] = 0.0
     brel[2] = 0.0
@@ -319,11 +325,9 @@ def kinematics(q, u, pitch,
     # ---- tower nodes and top -------------------------------------------------------------
     qf0, qf1, qs0, qs1 = q[I_FA1], q[I_FA2], q[I_SS1], q[I_SS2]
     uf0, uf1, us0, us1 = u[I_FA1], u[I_FA2], u[I_SS1], u[I_SS2]
-    cols[0] = I_FA1
-    cols[1] = I_FA2
-    cols[2] = I_SS1
-    cols[3] = I_SS2
-    dd4 = np.zeros((3, 4))
+    cols = (I_FA1, I_FA2, I_SS1, I_SS2)
+    cx = (I_FA1, I_FA2, -1, -1)
+    cy = (I_SS1, I_SS2, -1, -1)
     for j in range(nt + 1):
         h = tw_h[j]
         axf = 0.5 * (ax_fa[0, 0, j] * qf0 * qf0 + 2.0 * ax_fa[0, 1, j] * qf0 * qf1 + ax_fa[1, 1, j] * qf1 * qf1)
@@ -354,10 +358,6 @@ def kinematics(q, u, pitch,
         sy[1] = dphi_ss[1, j] * qs1
         sy[2] = dphi_ss[0, j]
         sy[3] = dphi_ss[1, j]
-        cx[0] = I_FA1
-        cx[1] = I_FA2
-        cy[0] = I_SS1
-        cy[1] = I_SS2
         _node_rotation(F_P, ip, sx, sy, cx, cy, 2, R, Jw, W, P_R, P_Jw, P_w, Rtmp, Rtmp2, 6, u)
     # tower-top frame T (origin = tower-top point)
     itop = 1 + nt
@@ -455,9 +455,9 @@ def kinematics(q, u, pitch,
         kq = I_BLADE + 3 * kb
         c0, c1_, c2 = q[kq], q[kq + 1], q[kq + 2]
         v0, v1, v2 = u[kq], u[kq + 1], u[kq + 2]
-        cols[0] = kq
-        cols[1] = kq + 1
-        cols[2] = kq + 2
+        cols = (kq, kq + 1, kq + 2, -1)
+        cx = cols
+        cy = cols
         for j in range(nbn + 1):
             A = ax_bl[kb]
             qa = (A[0, 0, j] * c0 * c0 + A[1, 1, j] * c1_ * c1_ + A[2, 2, j] * c2 * c2
@@ -481,8 +481,6 @@ def kinematics(q, u, pitch,
                 sx[3 + m] = doop[kb, m, j]
                 sy[m] = dip[kb, m, j] * q[kq + m]
                 sy[3 + m] = dip[kb, m, j]
-                cx[m] = kq + m
-                cy[m] = kq + m
             _node_rotation(fj, ipt, sx, sy, cx, cy, 3, R, Jw, W, P_R, P_Jw, P_w, Rtmp, Rtmp2, 13, u)
         brel[2] = 0.0
         d[0] = 0.0

@@ -16,6 +16,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from openfloat.modules.structure.elastic_dynamics import dyn_work_size
+from openfloat.modules.structure.elastic_kinematics import KIN_WORK
+
 # header of the int buffer
 IH_N, IH_NT, IH_NB, IH_NBN, IH_NPT, IH_NBODY = 0, 1, 2, 3, 4, 5
 IH_TOWER0, IH_TOP, IH_APEX, IH_BLADE0, IH_GEAZ_ON = 6, 7, 8, 9, 10
@@ -59,7 +62,7 @@ def work_shapes(n: int, nt: int, nb: int, nbn: int, npt: int) -> list[tuple[str,
     shapes = {"O": (nf, 3), "R": (nf, 3, 3), "Jv": (nf, 3, n), "Jw": (nf, 3, n), "V": (nf, 3), "W": (nf, 3),
               "AB": (nf, 3), "WB": (nf, 3), "P_pos": (npt, 3), "P_Jv": (npt, 3, n), "P_vel": (npt, 3),
               "P_ab": (npt, 3), "P_R": (npt, 3, 3), "P_Jw": (npt, 3, n), "P_w": (npt, 3), "P_acc": (npt, 3),
-              "kin_work": (64,), "dyn_work": (3 * n + 8,), "M": (n, n), "f": (n,), "vdot": (n,),
+              "kin_work": (KIN_WORK,), "dyn_work": (dyn_work_size(n),), "M": (n, n), "f": (n,), "vdot": (n,),
               "x_cached": (2 * n,), "pitch_cached": (nb,), "pitch": (nb,)}
     for tag, nn in (("mt", nmt), ("mb", nmb), ("mp", 1), ("mh", 1), ("mn", 1)):
         shapes.update({f"{tag}_p": (nn, 3), f"{tag}_R": (nn, 3, 3), f"{tag}_v": (nn, 3), f"{tag}_w": (nn, 3),

@@ -26,7 +26,8 @@ from openfloat.modules.structure import elastic_kinematics as ek
 from openfloat.modules.structure.elastic_pack import (FP, IH_APEX, IH_BLADE0, IH_FOFF, IH_HUB_CM, IH_IMU, IH_N,
                                                       IH_NB, IH_NBN, IH_NBODY, IH_NPT, IH_NT, IH_TOP, IH_TOWER0,
                                                       IP_OFF, S_GEAR, S_GRAVITY, S_HUB_RAD, WK, WK_OFF)
-from openfloat.modules.structure.elastic_step import ensure_kinematics
+from openfloat.modules.structure.elastic_step import _v1 as _v
+from openfloat.modules.structure.elastic_step import _v2, _v3, ensure_kinematics  # inlined views; NRT-free
 
 # packed parameter / work indices (numba reads module-level ints as constants, not dicts)
 _SCAL, _MASS, _REF, _TBASE, _PHIFA, _PHISS, _BINER, _SHAFT = (FP[k] for k in (
@@ -37,21 +38,6 @@ _EXTF, _EXTM, _RW, _LTF, _LTM, _LBF, _LBM, _LHF, _LHM, _LNF, _LNM = (WK[k] for k
     "ext_f", "ext_m", "rec_work", "lt_f", "lt_m", "lb_f", "lb_m", "lh_f", "lh_m", "ln_f", "ln_m"))
 _DEG = 180.0 / np.pi          # np.degrees: x * (180 / pi)
 _NAC, _HUB, _NBODY_ROTOR = 1, 3, 4   # body indices (build_params: platform, nacelle, generator, hub)
-
-
-@numba.njit(cache=True, inline="always")
-def _v(b, o, a):
-    return b[o:o + a]
-
-
-@numba.njit(cache=True, inline="always")
-def _v2(b, o, a, c):
-    return b[o:o + a * c].reshape((a, c))
-
-
-@numba.njit(cache=True, inline="always")
-def _v3(b, o, a, c, d):
-    return b[o:o + a * c * d].reshape((a, c, d))
 
 
 @numba.njit(cache=True, inline="always")

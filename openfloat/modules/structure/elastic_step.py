@@ -14,6 +14,10 @@ cost of 25-43 numba arguments and the Python glue between the calls.
 Cache note: numba keys a cached kernel on the hash of its own file, so a change of a callee in
 elastic_kinematics / elastic_dynamics (inlined or not) needs an edit here too (touching the file
 is not enough); the same holds for elastic_record, which calls ensure_kinematics.
+
+No runtime: the kernels allocate nothing (scratch is carved from the work buffer, the view
+helpers are inlined) and are compiled with ``_nrt=False``, so no reference counting of the array
+views at each call of the kinematics / assembly kernels; an allocation fails at compile time.
 """
 
 from __future__ import annotations
@@ -49,37 +53,37 @@ _MT, _MB, _MP, _MH, _MN = WK["mt_p"], WK["mb_p"], WK["mp_p"], WK["mh_p"], WK["mn
 _LP, _LT, _LB, _LH, _LN = WK["lp_f"], WK["lt_f"], WK["lb_f"], WK["lh_f"], WK["ln_f"]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _v1(b, o, a):
     return b[o:o + a]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _v2(b, o, a, c):
     return b[o:o + a * c].reshape((a, c))
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _v3(b, o, a, c, d):
     return b[o:o + a * c * d].reshape((a, c, d))
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _v4(b, o, a, c, d, e):
     return b[o:o + a * c * d * e].reshape((a, c, d, e))
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _fo(ib, k):
     return ib[IH_FOFF + k]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _wo(ib, k):
     return ib[WK_OFF + k]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _mesh(wb, ib, k0, nn):
     """(position, orientation, velocity, angular velocity, acceleration, angular acceleration)
     views of the mesh whose first work array has index k0."""
@@ -87,7 +91,7 @@ def _mesh(wb, ib, k0, nn):
             _v2(wb, _wo(ib, k0 + 3), nn, 3), _v2(wb, _wo(ib, k0 + 4), nn, 3), _v2(wb, _wo(ib, k0 + 5), nn, 3))
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def ensure_kinematics(x, pitch, fb, ib, wb):
     """Copy ``pitch`` into the work pitch and run the kinematics unless (x, pitch) equal the cached
     ones (NaN never equal: the first call always computes). Returns True if computed."""
@@ -130,7 +134,7 @@ def ensure_kinematics(x, pitch, fb, ib, wb):
                   _v2(wb, _wo(ib, _PPOS), npt, 3), _v3(wb, _wo(ib, _PJV), npt, 3, n),
                   _v2(wb, _wo(ib, _PVEL), npt, 3), _v2(wb, _wo(ib, _PAB), npt, 3),
                   _v3(wb, _wo(ib, _PR), npt, 3, 3), _v3(wb, _wo(ib, _PJW), npt, 3, n),
-                  _v2(wb, _wo(ib, _PW), npt, 3), _v1(wb, _wo(ib, _KW), 64))
+                  _v2(wb, _wo(ib, _PW), npt, 3), _v1(wb, _wo(ib, _KW), ek.KIN_WORK))
     for i in range(2 * n):
         xc[i] = x[i]
     for i in range(nb):
@@ -138,7 +142,7 @@ def ensure_kinematics(x, pitch, fb, ib, wb):
     return True
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def fill_meshes(fb, ib, wb):
     """Motion meshes (tower, blades, platform, hub, nacelle) from the current kinematics and the
     work vdot (point accelerations of all points refreshed)."""
@@ -215,14 +219,14 @@ def fill_meshes(fb, ib, wb):
     ed.fill_frame_node(ek.F_N, ib[IH_TOP], O, R, W, Jw, WB, P_pos, P_vel, P_acc, vd, mp, mR, mv, mw, ma, mal)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def motion(x, pitch, fb, ib, wb):
     """Kinematics (if the state or pitch changed) and the motion meshes."""
     ensure_kinematics(x, pitch, fb, ib, wb)
     fill_meshes(fb, ib, wb)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def dynamics(x, pitch, fb, ib, wb, gen_torque, brake_torque, yaw_moment, rotor_locked):
     """Fill the work M (n, n) and f (n,): Kane's equations (elastic_dynamics.assemble), the loads of
     the packed load inputs, generator torque and HSS brake (regularised by tanh over 0.01 rad/s of
@@ -248,7 +252,7 @@ def dynamics(x, pitch, fb, ib, wb, gen_torque, brake_torque, yaw_moment, rotor_l
     ed.assemble_composite(q, v, sc[S_GRAVITY], _v1(fb, _fo(ib, _MASS), npt), act, nact, P_pos, P_Jv, P_ab, O, Jv,
                 groups, singles, body_frame, _v3(fb, _fo(ib, _BINER), nbody, 3, 3), _v1(fb, _fo(ib, _BSCALE), nbody), R, Jw, W, WB,
                 _v1(fb, _fo(ib, _SHAFT), 3), gear, ek.I_GEAZ, _v2(fb, _fo(ib, _K), n, n),
-                _v2(fb, _fo(ib, _C), n, n), _v1(fb, _fo(ib, _Q0), n), M, f, _v1(wb, _wo(ib, _DW), 3 * n + 8))
+                _v2(fb, _fo(ib, _C), n, n), _v1(fb, _fo(ib, _Q0), n), M, f, _v1(wb, _wo(ib, _DW), ed.dyn_work_size(n)))
     lpf, lpm = _v2(wb, _wo(ib, _LP), 1, 3), _v2(wb, _wo(ib, _LP + 1), 1, 3)
     for i in range(3):
         f[i] += lpf[0, i]
@@ -273,7 +277,7 @@ def dynamics(x, pitch, fb, ib, wb, gen_torque, brake_torque, yaw_moment, rotor_l
         f[k] = -gen_speed / LOCK_TIME
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def qdot(x, out):
     """dq/dt = u except the platform angles: Tait-Bryan rates from the inertial angular velocity."""
     n = out.shape[0]

@@ -51,7 +51,7 @@ def _direct(p, w, x, loads):
     M, f = np.zeros((n, n)), np.zeros(n)
     ed.assemble(x[:n], x[n:], p.gravity, p.masses, p.act, p.nact, w.P_Jv, w.P_ab, p.body_frame,
                 p.body_inertia, np.ones(p.body_frame.shape[0]), w.R, w.Jw, w.W, w.WB, p.shaft_axis_n,
-                p.gear_ratio, ek.I_GEAZ, p.K, p.C, p.q_neutral, M, f, np.zeros(3 * n + 8))
+                p.gear_ratio, ek.I_GEAZ, p.K, p.C, p.q_neutral, M, f, np.zeros(ed.dyn_work_size(n)))
     L = p.layout
     tl, bl = loads["tower_loads"], loads["blade_loads"]
     ed.add_point_loads(L["tower0"], tl.force, tl.moment, w.P_Jv, w.P_Jw, p.act, p.nact, True, f)
@@ -107,7 +107,7 @@ def test_fused_meshes_equal_unfused_kernels(structure):
     ek.kinematics(x[:n], x[n:], u["blade_pitch"], p.reference_point, p.tower_base, p.tw_h, p.phi_fa, p.dphi_fa,
                   p.ax_fa, p.phi_ss, p.dphi_ss, p.ax_ss, p.ptfm_cm, p.nac_cm, p.apex_n, p.imu_n, p.tilt, p.hub_cm,
                   p.blade_az, p.precone, p.hub_rad, p.bl_r, p.oop, p.ip, p.doop, p.dip, p.ax_bl,
-                  O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, P_R, P_Jw, P_w, np.zeros(64))
+                  O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, P_R, P_Jw, P_w, np.zeros(ek.KIN_WORK))
     L = p.layout
     for name, first, cnt, with_acc in (("tower", L["tower0"], p.n_tower + 1, True),
                                        ("blades", L["blade0"], p.n_blades * (p.n_blade_nodes + 1), False)):
