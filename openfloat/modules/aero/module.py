@@ -45,7 +45,6 @@ import warnings
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
-import numba
 import numpy as np
 
 from openfloat.core.contract import Context, Module, ModuleInit, PortSpec, States
@@ -55,8 +54,8 @@ from openfloat.modules.aero import bem as _bem
 from openfloat.modules.aero.channels import (NODE_QUANTITY_SPECS, ROTOR_CHANNELS, node_channel_spec,
                                              parse_node_channel)
 from openfloat.modules.aero.config import BEM as BEM_SCHEMA
-from openfloat.modules.aero.tower_influence import (TWR_NONE, TWR_POTENTIAL, TWR_POTENTIAL_BAK,
-                                                    tower_disturbed_wind, tower_drag_loads)
+from openfloat.modules.aero.node_coupling import blade_node_map, rotor_inflow, rotor_loads
+from openfloat.modules.aero.tower_influence import TWR_NONE, TWR_POTENTIAL, TWR_POTENTIAL_BAK
 from openfloat.modules.aero.beddoes_leishman import K_STEP, K_TIME
 from openfloat.modules.aero.unsteady import (UA_BL, UA_BL_QS, UA_HGM, UA_NONE, UA_NX, UA_OYE, is_stateful,
                                              ua_init_all, ua_mode_from_file, ua_step_all)
@@ -173,150 +172,6 @@ def setup_rotor(config: dict, *, file: str | None = None, lines: dict | None = N
                       elastodyn_file=ed_file, geometry=geo)
 
 
-# ------------------------------------------------------------------------------ numba kernels
-@numba.njit(cache=True)
-def prepare_blades(s_pos, s_vel, s_omega, s_ori, s_wind, j0, j1, w0, w1, crv, swp, twist, pitch, shaft,
-                   out_line, out_pos, out_frames, out_vel, out_wind, out_theta, out_mean):
-    """Aerodynamic-node kinematics and wind from the structural blade nodes (module docstring).
-
-    s_*: structural nodes (ns, 3) / (ns, 3, 3); j0, j1 (nb, nn) int, w0, w1 (nb, nn) weights;
-    an aerodynamic node offset o (BlCrvAC, BlSwpAC) from the structural line moves rigidly with
-    the section: v = v_line + omega x o (omega interpolated);
-    crv, swp, twist (nn,); pitch (nb,) [rad]; shaft (3,) unit. Outputs (nb, nn, ...) and
-    out_mean (6,): mean wind (0:3) and mean structural velocity (3:6) over the nodes.
-    """
-    nb, nn = j0.shape
-    for k in range(6):
-        out_mean[k] = 0.0
-    for b in range(nb):
-        for i in range(nn):
-            a = j0[b, i]
-            c = j1[b, i]
-            wa = w0[b, i]
-            wc = w1[b, i]
-            er0 = wa * s_ori[a, 0, 2] + wc * s_ori[c, 0, 2]
-            er1 = wa * s_ori[a, 1, 2] + wc * s_ori[c, 1, 2]
-            er2 = wa * s_ori[a, 2, 2] + wc * s_ori[c, 2, 2]
-            nr = math.sqrt(er0 * er0 + er1 * er1 + er2 * er2)
-            er0 /= nr
-            er1 /= nr
-            er2 /= nr
-            d = shaft[0] * er0 + shaft[1] * er1 + shaft[2] * er2
-            en0 = shaft[0] - d * er0
-            en1 = shaft[1] - d * er1
-            en2 = shaft[2] - d * er2
-            nn_ = math.sqrt(en0 * en0 + en1 * en1 + en2 * en2)
-            en0 /= nn_
-            en1 /= nn_
-            en2 /= nn_
-            et0 = en1 * er2 - en2 * er1
-            et1 = en2 * er0 - en0 * er2
-            et2 = en0 * er1 - en1 * er0
-            out_frames[b, i, 0, 0] = en0
-            out_frames[b, i, 0, 1] = en1
-            out_frames[b, i, 0, 2] = en2
-            out_frames[b, i, 1, 0] = et0
-            out_frames[b, i, 1, 1] = et1
-            out_frames[b, i, 1, 2] = et2
-            out_frames[b, i, 2, 0] = er0
-            out_frames[b, i, 2, 1] = er1
-            out_frames[b, i, 2, 2] = er2
-            o0 = crv[i] * en0 - swp[i] * et0
-            o1 = crv[i] * en1 - swp[i] * et1
-            o2 = crv[i] * en2 - swp[i] * et2
-            om0 = wa * s_omega[a, 0] + wc * s_omega[c, 0]
-            om1 = wa * s_omega[a, 1] + wc * s_omega[c, 1]
-            om2 = wa * s_omega[a, 2] + wc * s_omega[c, 2]
-            ox0 = om1 * o2 - om2 * o1
-            ox1 = om2 * o0 - om0 * o2
-            ox2 = om0 * o1 - om1 * o0
-            for k in range(3):
-                pl = wa * s_pos[a, k] + wc * s_pos[c, k]
-                out_line[b, i, k] = pl
-                ok = o0 if k == 0 else (o1 if k == 1 else o2)
-                out_pos[b, i, k] = pl + ok
-                v = wa * s_vel[a, k] + wc * s_vel[c, k] + (ox0 if k == 0 else (ox1 if k == 1 else ox2))
-                out_vel[b, i, k] = v
-                ww = wa * s_wind[a, k] + wc * s_wind[c, k]
-                out_wind[b, i, k] = ww
-                out_mean[k] += ww
-                out_mean[3 + k] += v
-            out_theta[b, i] = twist[i] + pitch[b]
-    for k in range(6):
-        out_mean[k] /= nb * nn
-
-
-@numba.njit(cache=True)
-def blade_loads_to_structure(force, dr, pos, line, j0, j1, w0, w1, out_f, out_m):
-    """Node loads (per-length force/moment x dr, offset moment arms) summed onto the structural
-    nodes with the motion-map weights (transpose map; conserves force and moment)."""
-    out_f[:] = 0.0
-    out_m[:] = 0.0
-    nb, nn = j0.shape
-    for b in range(nb):
-        for i in range(nn):
-            d = dr[b, i]
-            fx = force[b, i, 0] * d
-            fy = force[b, i, 1] * d
-            fz = force[b, i, 2] * d
-            ox = pos[b, i, 0] - line[b, i, 0]
-            oy = pos[b, i, 1] - line[b, i, 1]
-            oz = pos[b, i, 2] - line[b, i, 2]
-            mx = force[b, i, 3] * d + oy * fz - oz * fy
-            my = force[b, i, 4] * d + oz * fx - ox * fz
-            mz = force[b, i, 5] * d + ox * fy - oy * fx
-            for side in range(2):
-                jj = j0[b, i] if side == 0 else j1[b, i]
-                ww = w0[b, i] if side == 0 else w1[b, i]
-                out_f[jj, 0] += ww * fx
-                out_f[jj, 1] += ww * fy
-                out_f[jj, 2] += ww * fz
-                out_m[jj, 0] += ww * mx
-                out_m[jj, 1] += ww * my
-                out_m[jj, 2] += ww * mz
-
-
-@numba.njit(cache=True)
-def tower_relative_wind(wind, vel, out):
-    for k in range(wind.shape[0]):
-        for j in range(3):
-            out[k, j] = wind[k, j] - vel[k, j]
-
-
-def blade_node_map(s_radius: np.ndarray, n_blades: int, r_aero: np.ndarray):
-    """Indices and weights of the linear map structural -> aerodynamic blade nodes.
-
-    s_radius: (nb * ns,) radii of the structural nodes (blade-major); r_aero (nn,) radii of the
-    aerodynamic nodes. Returns j0, j1 (nb, nn) int64 global indices and w0, w1 (nb, nn).
-    """
-    ns_total = s_radius.size
-    if ns_total % n_blades:
-        raise DeckError(f"the structure's blade mesh has {ns_total} nodes, not a multiple of "
-                        f"{n_blades} blades", key="aero.n_blades", value=ns_total)
-    ns = ns_total // n_blades
-    nn = r_aero.size
-    j0 = np.zeros((n_blades, nn), np.int64)
-    j1 = np.zeros((n_blades, nn), np.int64)
-    w0 = np.zeros((n_blades, nn))
-    w1 = np.zeros((n_blades, nn))
-    for b in range(n_blades):
-        rs = s_radius[b * ns:(b + 1) * ns]
-        if ns == 1:
-            j0[b] = j1[b] = b * ns
-            w0[b] = 1.0
-            continue
-        if np.any(np.diff(rs) <= 0):
-            raise DeckError("the structure's blade nodes are not ordered root to tip", key="aero",
-                            value=rs.tolist()[:5])
-        k = np.clip(np.searchsorted(rs, r_aero) - 1, 0, ns - 2)
-        t = (r_aero - rs[k]) / (rs[k + 1] - rs[k])
-        j0[b] = b * ns + k
-        j1[b] = b * ns + k + 1
-        w0[b] = 1.0 - t
-        w1[b] = t
-    return j0, j1, w0, w1
-
-
 # ------------------------------------------------------------------------------ the module
 class DeferredLoadMesh(LoadMesh):
     """A load output sized like a motion input that the glue wires after init.
@@ -366,6 +221,8 @@ class AeroParams:
     tower_cd: np.ndarray
     node_channels: tuple          # (blade, node, column index or -1 for theta, scale)
     node_channel_specs: tuple
+    blade_geo: np.ndarray         # (3, nn): crv, swp, twist (node_coupling.rotor_inflow)
+    tower_table: np.ndarray       # (3, ne): tower_elev, tower_diam, tower_cd
 
 
 @dataclass
@@ -396,18 +253,12 @@ class AeroWork:
         self.ua_wk = np.zeros((5, 4))
         self.ua_eval = np.zeros((nb, nn, UA_NX))   # B-L states + evaluation step (calc_output)
         self.mapped = False
-        self.j0 = self.j1 = self.w0 = self.w1 = None
+        self.jmap = self.wmap = None    # (2, nb, nn): (j0, j1) and (w0, w1) of blade_node_map
         self.blade_loads = None
         self.tower_loads = None
-        self.tower_vrel = None
-        self.tower_fpl = None
-        self.tower_w = None
-        self.tower_base = np.zeros(3)
-        self.tower_axis = np.array([0.0, 0.0, 1.0])
-        self.tower_z0 = 0.0
-        self.tower_axes = None
-        self.tw_diam = self.tw_cd = None
-        self.wind_flat_in = None
+        self.tower_line = np.array([0.0, 0.0, 1.0, 0.0])   # unit tower axis, elevation of node 0
+        self.tower_nodes = None         # (3, nt): diameter, Cd, integration weight
+        self.bem_args = None            # argument groups of bem_rotor bound once (_map)
         self.rotor = np.zeros(6)        # thrust, torque, power, omega, U, _
         self.pitch_check = None
         self.y: dict = {}
@@ -460,7 +311,10 @@ class AeroModule(Module):
             tower_elev=np.ascontiguousarray(tw.elev if tw is not None else [0.0, 1.0], dtype=float),
             tower_diam=np.ascontiguousarray(tw.diam if tw is not None else [0.0, 0.0], dtype=float),
             tower_cd=np.ascontiguousarray(tw.cd if tw is not None else [0.0, 0.0], dtype=float),
-            node_channels=tuple(node_list), node_channel_specs=tuple(node_specs))
+            node_channels=tuple(node_list), node_channel_specs=tuple(node_specs),
+            blade_geo=None, tower_table=None)
+        p = replace(p, blade_geo=np.ascontiguousarray(np.stack([p.crv, p.swp, p.twist])),
+                    tower_table=np.ascontiguousarray(np.stack([p.tower_elev, p.tower_diam, p.tower_cd])))
         xd = AeroDiscrete(ua=np.zeros((nb, nn, UA_NX)), alpha_now=np.zeros((nb, nn)), alpha_prev=np.zeros((nb, nn)),
                           U_now=np.zeros((nb, nn)), U_prev=np.zeros((nb, nn)), re_now=np.zeros((nb, nn)))
         w = AeroWork(p)
@@ -475,29 +329,32 @@ class AeroModule(Module):
         bl, hub, tower = u["blades"], u["hub"], u["tower"]
         ns = bl.n_nodes
         rs = np.linalg.norm(bl.position - hub.position[0], axis=1)
-        w.j0, w.j1, w.w0, w.w1 = blade_node_map(rs, p.n_blades, np.asarray(p.setup.model.geometry.r, float))
+        j0, j1, w0, w1 = blade_node_map(rs, p.n_blades, np.asarray(p.setup.model.geometry.r, float))
+        w.jmap = np.ascontiguousarray(np.stack([j0, j1]))
+        w.wmap = np.ascontiguousarray(np.stack([w0, w1]))
         w.blade_loads.allocate(ns)
         nt = tower.n_nodes
         w.tower_loads.allocate(nt)
-        w.tower_vrel = np.zeros((nt, 3))
-        w.tower_fpl = np.zeros((nt, 3))
         # tower line: straight, from node 0 along the initial axis; elevations as AeroDyn TwrElev
         z = tower.position[:, 2].copy()
-        w.tower_z0 = float(z[0])
+        w.tower_line[3] = float(z[0])
         if nt > 1:
             ax = tower.position[-1] - tower.position[0]
-            w.tower_axis = ax / np.linalg.norm(ax)
+            w.tower_line[:3] = ax / np.linalg.norm(ax)
         zc = np.clip(z, p.tower_elev[0], p.tower_elev[-1])
         wts = np.zeros(nt)
         if nt > 1:
             d = np.diff(zc)
             wts[:-1] += 0.5 * d
             wts[1:] += 0.5 * d
-        w.tower_w = wts
-        w.tw_diam = np.interp(z, p.tower_elev, p.tower_diam)
-        w.tw_cd = np.interp(z, p.tower_elev, p.tower_cd)
-        w.tower_axes = np.zeros((nt, 3))
-        w.wind_flat_in = np.zeros((p.n_blades * p.n_nodes, 3))
+        w.tower_nodes = np.ascontiguousarray(np.stack([np.interp(z, p.tower_elev, p.tower_diam),
+                                                       np.interp(z, p.tower_elev, p.tower_cd), wts]))
+        ws, model, pp = w.ws, p.setup.model, p.setup.model.polars
+        w.bem_args = ((ws.pos, ws.frames, ws.theta, ws.chord, ws.r_loc, ws.dr, ws.af_idx, ws.wind, ws.vel),
+                      (p.n_blades, p.rtip, p.rhub, p.rho, model.kin_visc),
+                      (model.skew_factor, pp.alpha, pp.cl, pp.cd, pp.cm, pp.sep, pp.tab_off, pp.af_off, pp.logre,
+                       pp.ua),
+                      (ws.phi_guess, ws.node, ws.force, ws.rotor))
         w.mapped = True
 
     def _check_pitch(self, u, p, w, pitch):
@@ -530,17 +387,12 @@ class AeroModule(Module):
         if wind_b is None or wind_b.shape[0] != bl.n_nodes:
             raise DeckError("aero needs the wind at the blade nodes: add an inflow section", key="inflow",
                             expected="inflow: {model: steady, ...}")
-        prepare_blades(bl.position, bl.velocity, bl.angular_velocity, bl.orientation, wind_b, w.j0, w.j1, w.w0, w.w1, p.crv, p.swp,
-                       p.twist, pitch, shaft, w.line, ws.pos, ws.frames, ws.vel, ws.wind, ws.theta, w.mean)
+        tower = u["tower"]
+        rotor_inflow(bl.position, bl.velocity, bl.angular_velocity, bl.orientation, wind_b, w.jmap, w.wmap,
+                     p.blade_geo, pitch, shaft, tower.position, w.tower_line, p.tower_table, p.tower_model,
+                     w.line, ws.pos, ws.frames, ws.vel, ws.wind, ws.theta, w.mean)
         if w.pitch_check is None:
             self._check_pitch(u, p, w, pitch)
-        tower = u["tower"]
-        if p.tower_model != TWR_NONE:
-            flat = ws.wind.reshape(-1, 3)
-            w.wind_flat_in[:] = flat
-            base = tower.position[0] - w.tower_axis * w.tower_z0
-            tower_disturbed_wind(ws.pos.reshape(-1, 3), w.wind_flat_in, base, w.tower_axis, p.tower_elev,
-                                 p.tower_diam, p.tower_cd, p.tower_model, flat)
         omega = float(hub.angular_velocity[0] @ shaft)
         v_disk = w.mean[:3] - w.mean[3:]
         xd = x.xd
@@ -560,26 +412,14 @@ class AeroModule(Module):
             s_ua = t - xd.ua[0, 0, K_TIME]
             w.ua_eval[..., K_STEP] = s_ua if s_ua > 1e-9 else 0.0
             ua_x = w.ua_eval
-        pp = p.setup.model.polars
-        g = p.setup.model.geometry
-        _bem.bem_rotor(ws.pos, ws.frames, ws.theta, ws.chord, ws.r_loc, ws.dr, ws.af_idx, ws.wind, ws.vel,
-                       hub.position[0], shaft, omega, v_disk, p.n_blades, p.rtip, p.rhub, p.rho,
-                       p.setup.model.kin_visc, p.opts if use_ua else p.opts_static, p.setup.model.skew_factor,
-                       pp.alpha, pp.cl, pp.cd, pp.cm, pp.sep, pp.tab_off, pp.af_off, pp.logre, pp.ua,
-                       ua_x, a_prev, dt_ua, ws.phi_guess, ws.node, ws.force, ws.rotor)
-        del g
-        bload = w.blade_loads
-        bload.position[:] = bl.position
-        blade_loads_to_structure(ws.force, ws.dr, ws.pos, w.line, w.j0, w.j1, w.w0, w.w1, bload.force,
-                                 bload.moment)
-        tload = w.tower_loads
-        tload.position[:] = tower.position
-        if p.tower_drag:
-            wt = u.get("wind_tower")
-            tower_relative_wind(wt, tower.velocity, w.tower_vrel)
-            w.tower_axes[:] = tower.orientation[:, :, 2]
-            tower_drag_loads(w.tower_vrel, w.tower_axes, w.tw_diam, w.tw_cd, p.rho, w.tower_fpl)
-            np.multiply(w.tower_fpl, w.tower_w[:, None], out=tload.force)
+        nodes, rotor, polars, outs = w.bem_args
+        _bem.bem_rotor(*nodes, hub.position[0], shaft, omega, v_disk, *rotor, p.opts if use_ua else p.opts_static,
+                       *polars, ua_x, a_prev, dt_ua, *outs)
+        bload, tload = w.blade_loads, w.tower_loads
+        wt = u.get("wind_tower") if p.tower_drag else tower.velocity
+        rotor_loads(ws.force, ws.dr, ws.pos, w.line, w.jmap, w.wmap, bl.position, tower.position, tower.velocity,
+                    tower.orientation, wt, w.tower_nodes, p.rho, p.tower_drag, bload.position, bload.force,
+                    bload.moment, tload.position, tload.force)
         r = ws.rotor
         U = float(w.mean[:3] @ shaft)
         w.rotor[0] = r[_bem.R_THRUST]

@@ -20,6 +20,8 @@ Public API (numba kernels over preallocated arrays)
 - ``tower_potential_factors(xb, yb, cd, model) -> (u/U0, v/U0)``
 - ``tower_disturbed_wind(points, wind, base, axis, elev, diam, cd, model, out)``
 - ``tower_drag_loads(vrel, axes, diam, cd, rho, out)``
+- per-point helpers inlined by the fused rotor kernels (node_coupling.py):
+  ``disturbed_wind_point(...)``, ``drag_per_length(...)``
 """
 
 from __future__ import annotations
@@ -33,7 +35,7 @@ TWR_POTENTIAL = 1
 TWR_POTENTIAL_BAK = 2
 
 __all__ = ["TWR_NONE", "TWR_POTENTIAL", "TWR_POTENTIAL_BAK", "tower_potential_factors",
-           "tower_disturbed_wind", "tower_drag_loads"]
+           "tower_disturbed_wind", "tower_drag_loads", "disturbed_wind_point", "drag_per_length"]
 
 
 @numba.njit(cache=True)
@@ -53,7 +55,7 @@ def tower_potential_factors(xb, yb, cd, model):
     return u, v
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
 def _interp(x, xs, ys):
     n = xs.shape[0]
     if x <= xs[0]:
@@ -67,71 +69,82 @@ def _interp(x, xs, ys):
     return ys[j] + w * (ys[j + 1] - ys[j])
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
+def disturbed_wind_point(p0, p1, p2, w0, w1, w2, b0, b1, b2, axis, elev, diam, cd, model):
+    """Wind (w0, w1, w2) at the point (p0, p1, p2) disturbed by a straight tower from the base
+    (b0, b1, b2) along the unit ``axis`` (see ``tower_disturbed_wind``); returns 3 components."""
+    if model == TWR_NONE:
+        return w0, w1, w2
+    d0 = p0 - b0
+    d1 = p1 - b1
+    d2 = p2 - b2
+    s = d0 * axis[0] + d1 * axis[1] + d2 * axis[2]
+    if s < elev[0] or s > elev[elev.shape[0] - 1]:
+        return w0, w1, w2
+    R = 0.5 * _interp(s, elev, diam)
+    c = _interp(s, elev, cd)
+    d0 -= s * axis[0]
+    d1 -= s * axis[1]
+    d2 -= s * axis[2]
+    wa = w0 * axis[0] + w1 * axis[1] + w2 * axis[2]
+    n0 = w0 - wa * axis[0]
+    n1 = w1 - wa * axis[1]
+    n2 = w2 - wa * axis[2]
+    U0 = math.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
+    if U0 < 1e-9 or R <= 0.0:
+        return w0, w1, w2
+    x0 = n0 / U0
+    x1 = n1 / U0
+    x2 = n2 / U0
+    y0 = axis[1] * x2 - axis[2] * x1
+    y1 = axis[2] * x0 - axis[0] * x2
+    y2 = axis[0] * x1 - axis[1] * x0
+    xb = (d0 * x0 + d1 * x1 + d2 * x2) / R
+    yb = (d0 * y0 + d1 * y1 + d2 * y2) / R
+    if xb * xb + yb * yb < 1.0:
+        return w0, w1, w2
+    u, v = tower_potential_factors(xb, yb, c, model)
+    return (w0 + U0 * ((u - 1.0) * x0 + v * y0), w1 + U0 * ((u - 1.0) * x1 + v * y1),
+            w2 + U0 * ((u - 1.0) * x2 + v * y2))
+
+
+@numba.njit(cache=True, _nrt=False)
 def tower_disturbed_wind(points, wind, base, axis, elev, diam, cd, model, out):
     """Wind at points (n,3) disturbed by a straight tower (base (3), unit axis (3) upwards).
 
     elev/diam/cd: tower table (elevation along the axis from ``base`` [m], diameter [m], Cd).
-    out (n,3) receives the disturbed wind (may alias ``wind`` only if not read afterwards).
+    out (n,3) receives the disturbed wind (may alias ``wind``: each point is read before written).
     """
-    n = points.shape[0]
-    for k in range(n):
-        w0 = wind[k, 0]
-        w1 = wind[k, 1]
-        w2 = wind[k, 2]
-        out[k, 0] = w0
-        out[k, 1] = w1
-        out[k, 2] = w2
-        if model == TWR_NONE:
-            continue
-        d0 = points[k, 0] - base[0]
-        d1 = points[k, 1] - base[1]
-        d2 = points[k, 2] - base[2]
-        s = d0 * axis[0] + d1 * axis[1] + d2 * axis[2]
-        if s < elev[0] or s > elev[elev.shape[0] - 1]:
-            continue
-        R = 0.5 * _interp(s, elev, diam)
-        c = _interp(s, elev, cd)
-        d0 -= s * axis[0]
-        d1 -= s * axis[1]
-        d2 -= s * axis[2]
-        wa = w0 * axis[0] + w1 * axis[1] + w2 * axis[2]
-        n0 = w0 - wa * axis[0]
-        n1 = w1 - wa * axis[1]
-        n2 = w2 - wa * axis[2]
-        U0 = math.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
-        if U0 < 1e-9 or R <= 0.0:
-            continue
-        x0 = n0 / U0
-        x1 = n1 / U0
-        x2 = n2 / U0
-        y0 = axis[1] * x2 - axis[2] * x1
-        y1 = axis[2] * x0 - axis[0] * x2
-        y2 = axis[0] * x1 - axis[1] * x0
-        xb = (d0 * x0 + d1 * x1 + d2 * x2) / R
-        yb = (d0 * y0 + d1 * y1 + d2 * y2) / R
-        if xb * xb + yb * yb < 1.0:
-            continue
-        u, v = tower_potential_factors(xb, yb, c, model)
-        out[k, 0] = w0 + U0 * ((u - 1.0) * x0 + v * y0)
-        out[k, 1] = w1 + U0 * ((u - 1.0) * x1 + v * y1)
-        out[k, 2] = w2 + U0 * ((u - 1.0) * x2 + v * y2)
+    for k in range(points.shape[0]):
+        o0, o1, o2 = disturbed_wind_point(points[k, 0], points[k, 1], points[k, 2], wind[k, 0], wind[k, 1],
+                                          wind[k, 2], base[0], base[1], base[2], axis, elev, diam, cd, model)
+        out[k, 0] = o0
+        out[k, 1] = o1
+        out[k, 2] = o2
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, inline="always")
+def drag_per_length(v0, v1, v2, a0, a1, a2, diam, cd, rho):
+    """Tower drag per unit length [N/m] of the relative velocity v at a node of unit axis a:
+    rho/2 cd D |V_n| V_n (3 components)."""
+    va = v0 * a0 + v1 * a1 + v2 * a2
+    n0 = v0 - va * a0
+    n1 = v1 - va * a1
+    n2 = v2 - va * a2
+    vm = math.sqrt(n0 * n0 + n1 * n1 + n2 * n2)
+    f = 0.5 * rho * cd * diam * vm
+    return f * n0, f * n1, f * n2
+
+
+@numba.njit(cache=True, _nrt=False)
 def tower_drag_loads(vrel, axes, diam, cd, rho, out):
     """Drag per unit length [N/m] at tower nodes: out[k] = rho/2 cd D |V_n| V_n.
 
     vrel (n,3) relative velocity wind - tower; axes (n,3) unit tower axis at the nodes.
     """
-    n = vrel.shape[0]
-    for k in range(n):
-        va = vrel[k, 0] * axes[k, 0] + vrel[k, 1] * axes[k, 1] + vrel[k, 2] * axes[k, 2]
-        v0 = vrel[k, 0] - va * axes[k, 0]
-        v1 = vrel[k, 1] - va * axes[k, 1]
-        v2 = vrel[k, 2] - va * axes[k, 2]
-        vm = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
-        f = 0.5 * rho * cd[k] * diam[k] * vm
-        out[k, 0] = f * v0
-        out[k, 1] = f * v1
-        out[k, 2] = f * v2
+    for k in range(vrel.shape[0]):
+        f0, f1, f2 = drag_per_length(vrel[k, 0], vrel[k, 1], vrel[k, 2], axes[k, 0], axes[k, 1], axes[k, 2],
+                                     diam[k], cd[k], rho)
+        out[k, 0] = f0
+        out[k, 1] = f1
+        out[k, 2] = f2
