@@ -6,31 +6,12 @@ states with large platform rotations, elastic deflections, speeds, accelerations
 * within a few ulp of the reference with numpy's ``@`` (BLAS fused multiply-adds), channel by channel;
 * the rigid-body torques equal -(I alpha + w x I w) of the nacelle, generator and hub (numpy)."""
 
-from pathlib import Path
-
 import numpy as np
 import pytest
 
-from openfloat.core.paths import reference_path
 from openfloat.modules.structure import elastic_dynamics as ed
 from tests.unit.structure.record_reference import numpy_matvec, plain_matvec, record_reference
-from tests.unit.structure.test_structure_elastic_fused import _random_state
-
-
-@pytest.fixture(scope="module")
-def structure():
-    from openfloat.glue.simulation import Simulation
-    from openfloat.io.deck import validate_deck
-
-    ed_file = reference_path("mit_nrel_tlp", "openfast", "NRELOffshrBsline5MW_MIT_NREL_TLP_ElastoDyn.dat")
-    if not Path(ed_file).exists():
-        pytest.skip(f"reference data missing: {ed_file}")
-    raw = {"openfloat": 1, "simulation": {"dt": 0.01, "t_max": 1.0, "integrator": "rk4"},
-           "structure": {"model": "elastic", "elastodyn": str(ed_file),
-                         "blade_files": ["rosco:NREL-5MW/NRELOffshrBsline5MW_Blade.dat"],
-                         "yaw_spring": 9.02832e9, "initial": {"rotor_speed": 12.1}}}
-    sim = Simulation(validate_deck(raw, Path("record.yaml").resolve()))
-    return sim.structure
+from tests.unit.structure.test_structure_elastic_fused import _random_state, structure  # noqa: F401 (fixture)
 
 
 def _cases(st, k, seed):
