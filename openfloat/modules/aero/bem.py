@@ -134,7 +134,7 @@ def induction_from_k(k, F):
     return buhl_induction(k, F)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, _nrt=False)
 def _residual(phi, Vx, Vy, r, chord, theta, B, rtip, rhub, re, iaf, tip, hub, tanind, aidrag,
               tidrag, p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre):
     """Ning's residual and the inductions at phi. Returns (R, a, ap, F)."""
