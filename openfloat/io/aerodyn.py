@@ -26,6 +26,7 @@ from typing import Any
 
 import numpy as np
 
+from openfloat.io.openfast_keyfile import openfast_path
 from openfloat.core.errors import DataFileError
 
 __all__ = [
@@ -401,6 +402,24 @@ class AeroDynInput:
     blades: tuple[AeroDynBlade, ...] = ()
 
 
+def _skew_mod(opts: dict, geti) -> int:
+    """Skew switch in the v4+ meaning (0 none, 1 skewed-wake correction). AeroDyn <= v3 wrote
+    ``SkewMod`` {1 = uncoupled (no correction), 2 = Pitt/Peters, 3 = coupled}: 2 and 3 -> 1."""
+    if "Skew_Mod" in opts:
+        return geti("Skew_Mod", default=1)
+    if "SkewMod" in opts:
+        return 1 if geti("SkewMod", default=2) in (2, 3) else 0
+    return 1
+
+
+def _ua_mod(opts: dict, geti) -> int:
+    """UA_Mod in the v4+ meaning (0 = steady airfoils). AeroDyn <= v3 switched UA with
+    ``AFAeroMod`` (1 = steady, 2 = Beddoes-Leishman with ``UAMod``)."""
+    if "AFAeroMod" in opts and geti("AFAeroMod", default=1) == 1:
+        return 0
+    return geti("UA_Mod", "UAMod", default=0)
+
+
 def read_aerodyn(path: str | Path, *, load_components: bool = True) -> AeroDynInput:
     """Read an AeroDyn 15 main file (v15 .. OpenFAST 4 keyword names) and, with
     ``load_components``, its blade and airfoil files (paths relative to the main file)."""
@@ -492,8 +511,8 @@ def read_aerodyn(path: str | Path, *, load_components: bool = True) -> AeroDynIn
     base = path.parent
     in_col = {"alpha": geti("InCol_Alfa", default=1), "cl": geti("InCol_Cl", default=2),
               "cd": geti("InCol_Cd", default=3), "cm": geti("InCol_Cm", default=4)}
-    af_paths = tuple((base / a).resolve() for a in af_names)
-    nb_paths = tuple((base / bl_files[j]).resolve() for j in sorted(bl_files))
+    af_paths = tuple(openfast_path(a, base) for a in af_names)
+    nb_paths = tuple(openfast_path(bl_files[j], base) for j in sorted(bl_files))
     nafs = geti("NumAFfiles", default=len(af_names))
     if nafs != len(af_names):
         raise DataFileError(f"NumAFfiles = {nafs} but {len(af_names)} names", file=str(path),
@@ -518,8 +537,7 @@ def read_aerodyn(path: str | Path, *, load_components: bool = True) -> AeroDynIn
         wake_mod=geti("Wake_Mod", "WakeMod", default=1), tip_loss=getb("TipLoss", True),
         hub_loss=getb("HubLoss", True), tan_ind=getb("TanInd", True),
         ai_drag=getb("AIDrag", True), ti_drag=getb("TIDrag", True),
-        skew_mod=geti("Skew_Mod", "SkewMod", default=1), ua_mod=geti("UA_Mod", "UAMod",
-                                                                       default=0),
+        skew_mod=_skew_mod(opts, geti), ua_mod=_ua_mod(opts, geti),
         twr_potent=geti("TwrPotent", default=0), twr_shadow=geti("TwrShadow", default=0),
         twr_aero=getb("TwrAero", False), af_tab_mod=geti("AFTabMod", default=1),
         in_col=in_col, af_paths=af_paths, blade_paths=nb_paths, tower=tower, options=opts,

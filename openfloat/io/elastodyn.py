@@ -27,7 +27,7 @@ from pathlib import Path
 import numpy as np
 
 from openfloat.core.errors import DataFileError
-from openfloat.io.openfast_keyfile import KeyFile, _canon  # noqa: F401  (KeyFile re-exported)
+from openfloat.io.openfast_keyfile import KeyFile, _canon, openfast_path  # noqa: F401  (KeyFile re-exported)
 
 def _check_fraction(kf: KeyFile, name: str, x: np.ndarray, line: int) -> None:
     if abs(x[0]) > 1e-6 or abs(x[-1] - 1.0) > 1e-6 or np.any(np.diff(x) <= 0):
@@ -251,9 +251,9 @@ def _main_keys(path) -> ElastoDynMain:
         raise DataFileError("TipRad must exceed HubRad", file=str(kf.path), key="TipRad",
                             line=kf.line_of("TipRad"), value=(kf.get("TipRad"), kf.get("HubRad")))
     base = kf.path.parent
-    blade_files = [base / kf.get(f"BldFile({k})", str) if kf.has(f"BldFile({k})")
-                   else base / kf.get(f"BldFile{k}", str) for k in range(1, nbl + 1)]
-    tower_file = base / kf.get("TwrFile", str)
+    blade_files = [openfast_path(kf.get(f"BldFile({k})", str), base) if kf.has(f"BldFile({k})")
+                   else openfast_path(kf.get(f"BldFile{k}", str), base) for k in range(1, nbl + 1)]
+    tower_file = openfast_path(kf.get("TwrFile", str), base)
     out_list = []
     for i, line in enumerate(kf.lines):
         if re.search(r"\bOutList\b", line) and not line.strip().startswith('"'):

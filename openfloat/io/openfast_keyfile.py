@@ -25,6 +25,19 @@ _RULE = re.compile(r"^-(-|\s|[A-Za-z])")  # a section rule, not a negative numbe
 _LITERALS = {"true", "false", "t", "f", "default", "none", "unused"}
 
 
+def openfast_path(name: str, relative_to: Path) -> Path:
+    """A file name as written in an OpenFAST file located in folder ``relative_to``: quotes removed,
+    Windows separators ('..\\Rotor\\x.dat') accepted, relative to that folder (as OpenFAST resolves it)."""
+    import os
+    from pathlib import PureWindowsPath
+
+    raw = str(name).strip().strip('"').strip("'")
+    p = Path(*PureWindowsPath(raw).parts) if "\\" in raw else Path(raw)
+    if not p.is_absolute():
+        p = Path(relative_to) / p
+    return Path(os.path.normpath(str(p)))
+
+
 def _canon(key: str) -> str:
     """Canonical key: case-insensitive, 'PreCone(1)' == 'PreCone1'."""
     return key.replace("(", "").replace(")", "").lower()

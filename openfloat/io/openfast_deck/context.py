@@ -7,11 +7,11 @@ and in decks written on Windows use backslashes; :func:`resolve_path` handles al
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from pathlib import Path, PureWindowsPath
+from pathlib import Path
 from typing import Any
 
 from openfloat.core.errors import DataFileError
-from openfloat.io.openfast_keyfile import KeyFile
+from openfloat.io.openfast_keyfile import KeyFile, openfast_path
 
 from .record import ImportRecord, Source, UnsupportedInput
 
@@ -25,20 +25,7 @@ def is_unused(name: Any) -> bool:
 
 def resolve_path(name: str, relative_to: Path) -> Path:
     """``name`` as written in a file located in folder ``relative_to`` (quotes, '\\' separators)."""
-    raw = str(name).strip().strip('"').strip("'")
-    if "\\" in raw:
-        parts = PureWindowsPath(raw).parts
-        p = Path(*parts) if not PureWindowsPath(raw).is_absolute() else Path(raw.replace("\\", "/"))
-    else:
-        p = Path(raw)
-    if not p.is_absolute():
-        p = relative_to / p
-    return Path(_normalise(p))
-
-
-def _normalise(p: Path) -> str:
-    import os
-    return os.path.normpath(str(p))
+    return openfast_path(name, relative_to)
 
 
 @dataclass
