@@ -1,8 +1,9 @@
 """Typed config of the hydrodynamics module and of the environment's sea state.
 
 Hydro section (deck key ``hydro``): linear potential flow from WAMIT files or from a hull geometry
-solved with Capytaine (``hull``), first-order wave excitation, optional Newman drift, Morison strip
-members (``members``) and HydroDyn-style additional loads. The sea state (waves, current, wave
+solved with Capytaine (``hull``), first-order wave excitation, optional second-order loads
+(``second_order``: mean drift, Newman, full difference/sum QTFs; the older ``drift`` section still
+works), Morison strip members (``members``) and HydroDyn-style additional loads. The sea state (waves, current, wave
 elevation probes) is part of ``environment.sea_state`` (schema :data:`SEA_STATE`, used by
 openfloat/io/deck.py) because every module that needs water kinematics shares it.
 """
@@ -200,6 +201,39 @@ DRIFT = {
                                  "hydro.additional.linear_damping are added)"),
 }
 
+SECOND_ORDER = {
+    "difference": Field("choice", choices=("none", "mean", "newman", "full_qtf"), default=None,
+                        description="difference-frequency load: none, mean drift only, Newman's approximation "
+                                    "(diagonal of the QTF), or the full difference-frequency QTF (double sum, "
+                                    "precomputed at init for the undisplaced body). Unset: taken from the older "
+                                    "hydro.drift section (method none/mean/newman/newman_geometric). HydroDyn: "
+                                    "DiffQTF 0 + MnDrift/NewmanApp 0 -> none; MnDrift 7/8/9/10/11/12 -> mean; "
+                                    "NewmanApp 7/8/9/10/11/12 -> newman (from .7/.8/.9/.10d/.11d/.12d); "
+                                    "DiffQTF 10/11/12 -> full_qtf (12 = .12d file)"),
+    "newman_form": Field("choice", choices=("arithmetic", "geometric"), default="geometric",
+                         description="Newman's off-diagonal QTF from the diagonal: (D_j + D_k)/2 or the "
+                                     "sign-weighted sqrt(abs(D_j D_k)) of HydroDyn's NewmanApp"),
+    "sum": Field("choice", choices=("none", "full_qtf"), default="none",
+                 description="sum-frequency load: none or the full sum-frequency QTF (HydroDyn SumQTF 10/11/12 "
+                             "-> full_qtf with the .12s file)"),
+    "difference_file": Field("path", must_exist=False, default=None,
+                             description="difference-frequency QTF / mean-drift file (default: the WAMIT root + "
+                                         "'.12d' for full_qtf, + hydro.drift.file_ext for mean/newman)"),
+    "sum_file": Field("path", must_exist=False, default=None,
+                      description="sum-frequency QTF file (default: the WAMIT root + '.12s')"),
+    "difference_omega_min": Field("float", "rad/s", minimum=0.0, default=0.0,
+                                  description="lowest difference frequency kept (HydroDyn WvLowCOffD)"),
+    "difference_omega_max": Field("float", "rad/s", minimum=0.0, exclusive_minimum=True, default=3.5,
+                                  description="highest difference frequency kept (HydroDyn WvHiCOffD)"),
+    "sum_omega_min": Field("float", "rad/s", minimum=0.0, default=0.0,
+                           description="lowest sum frequency kept (HydroDyn WvLowCOffS)"),
+    "sum_omega_max": Field("float", "rad/s", minimum=0.0, exclusive_minimum=True, default=3.5,
+                           description="highest sum frequency kept (HydroDyn WvHiCOffS)"),
+    "wave_dt": Field("float", "s", minimum=0.0, exclusive_minimum=True, default=None,
+                     description="sample step of the precomputed full-QTF load series (default: the simulation "
+                                 "dt; rounded down so that the sea's repeat period is a whole number of samples)"),
+}
+
 SCHEMA = {
     "wamit": Field("path", must_exist=False, default=None,
                    description="root name of the WAMIT files (.1, .3, .hst), as HydroDyn's PotFile"),
@@ -226,6 +260,9 @@ SCHEMA = {
                                        "displaced (x, y), summed per evaluation; 'undisplaced' (ExctnDisp = 0) = at "
                                        "the rest position, precomputed as a time series and interpolated"),
     "drift": Field("section", schema=DRIFT, default={}, description="second-order mean / slow drift"),
+    "second_order": Field("section", schema=SECOND_ORDER, default={},
+                          description="second-order wave loads: difference (mean / Newman / full QTF) and sum "
+                                      "frequency (full QTF), as HydroDyn's WAMIT2; overrides hydro.drift.method"),
     "members": Field("list", schema=MEMBER, default=None, description="Morison strip-theory members"),
     "morison": Field("section", schema=MORISON, default={}, description="Morison options"),
     "additional": Field("section", schema=ADDITIONAL, default={}, description="additional loads (HydroDyn Add*)"),
