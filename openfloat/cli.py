@@ -24,11 +24,26 @@ def _progress_bar():
     return progress
 
 
+def _load(args):
+    """The deck of a command: YAML, or an OpenFAST .fst imported (substitutions printed)."""
+    from openfloat.io.deck import load_deck
+
+    if Path(args.deck).suffix.lower() == ".fst":
+        from openfloat.io.openfast_deck.fst import load_openfast_deck
+
+        deck = load_openfast_deck(args.deck, options={"second_order": getattr(args, "second_order", None)})
+        for line in deck.imported.announce():
+            print(line, file=sys.stderr)
+        return deck
+    return load_deck(args.deck)
+
+
 def cmd_run(args) -> int:
     import time
 
     from openfloat.simulation import run
 
+    deck = _load(args)          # validated before the progress bar is drawn
     progress = _progress_bar()
     with progress:
         task = progress.add_task(Path(args.deck).stem, total=1.0, speed="")
@@ -38,7 +53,7 @@ def cmd_run(args) -> int:
             wall = time.perf_counter() - t0
             progress.update(task, completed=t, total=t_max, speed=f"{t / wall:6.1f}x real time" if wall > 0 else "")
 
-        result = run(args.deck, outdir=args.outdir, t_max=args.tmax, progress=update,
+        result = run(deck, outdir=args.outdir, t_max=args.tmax, progress=update,
                      checkpoint_every=args.checkpoint_every, restart=args.restart)
     s = result.summary
     print(f"wrote {result.out_file} and {Path(args.outdir) / 'summary.json'}")
@@ -47,6 +62,18 @@ def cmd_run(args) -> int:
         print(f"the output up to t = {result.diverged.time:.4g} s is kept in {result.out_file}", file=sys.stderr)
         return 3
     print(f"simulated {s['t_end_s']:.1f} s in {s['wall_time_s']:.2f} s wall ({s['sim_to_wall']:.0f}x real time)")
+    return 0
+
+
+def cmd_convert(args) -> int:
+    from openfloat.io.openfast_deck.convert import convert
+    from openfloat.io.openfast_deck.fst import import_fst, load_openfast_deck
+
+    load_openfast_deck(args.deck, options={"second_order": args.second_order})   # validate before writing
+    imp = import_fst(args.deck, options={"second_order": args.second_order})
+    deck_file = convert(imp, args.outdir)
+    print(f"wrote {deck_file} and {Path(args.outdir) / 'not_carried_over.txt'} "
+          f"({len(imp.record.dropped)} inputs not carried over, {len(imp.record.substitutions)} substitutions)")
     return 0
 
 
@@ -110,7 +137,15 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--checkpoint-every", type=float, default=None, metavar="S",
                    help="write OUTDIR/<stem>.chkp every S simulated seconds")
     r.add_argument("--restart", default=None, metavar="FILE", help="continue from a checkpoint of the same deck")
+    r.add_argument("--second-order", default=None, choices=("newman",),
+                   help="OpenFAST deck with DiffQTF: run with Newman's approximation from its .12d file")
     r.set_defaults(func=cmd_run)
+    cv = sub.add_parser("convert", help="write the openfloat deck (YAML) equivalent to an OpenFAST .fst")
+    cv.add_argument("deck", help="OpenFAST .fst file")
+    cv.add_argument("-o", "--outdir", required=True)
+    cv.add_argument("--second-order", default=None, choices=("newman",),
+                    help="OpenFAST deck with DiffQTF: convert with Newman's approximation from its .12d file")
+    cv.set_defaults(func=cmd_convert)
     d = sub.add_parser("decay", help="free decay from an initial offset in still water")
     d.add_argument("deck")
     d.add_argument("--dof", required=True, choices=("surge", "sway", "heave", "roll", "pitch", "yaw"))

@@ -57,6 +57,8 @@ def run(deck: str | Path | Deck, *, outdir: str | Path | None = None, t_max: flo
     result = sim.run(out_file=str(out_file) if out_file else None, progress=progress,
                      description=deck.data["description"] or deck.name, checkpoint_every=checkpoint_every,
                      checkpoint_file=ck_file, restart=str(restart) if restart else None)
+    if deck.imported is not None:
+        result.summary["openfast_import"] = deck.imported.summary()
     if outdir is not None:
         write_summary(result.summary, outdir / "summary.json")
         if deck.data["outputs"].get("figures"):

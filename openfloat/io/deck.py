@@ -80,6 +80,7 @@ class Deck:
     data: dict          # validated, defaults filled, paths resolved
     lines: dict         # key path -> line
     raw: dict           # the YAML as written
+    imported: object = None   # openfast_deck.ImportedDeck when the deck was imported from an OpenFAST .fst
 
     @property
     def dir(self) -> Path:
@@ -106,8 +107,13 @@ def _path_resolver(deck_file: Path):
 
 
 def load_deck(path: str | Path, overrides: dict | None = None) -> Deck:
-    """Read, validate and resolve a deck; ``overrides`` is a nested dict merged over the YAML."""
+    """Read, validate and resolve a deck; ``overrides`` is a nested dict merged over the YAML.
+    An OpenFAST ``.fst`` is imported (:mod:`openfloat.io.openfast_deck`) and validated the same way."""
     path = Path(path).resolve()
+    if path.suffix.lower() == ".fst":
+        from openfloat.io.openfast_deck.fst import load_openfast_deck
+
+        return load_openfast_deck(path, overrides=overrides)
     raw, lines = load_yaml_with_lines(path)
     if overrides:
         raw = merge(copy.deepcopy(raw), overrides)

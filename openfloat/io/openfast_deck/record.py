@@ -40,6 +40,7 @@ class Dropped:
     source: Source
     value: Any
     reason: str
+    significant: bool = True      # False: no effect on results (echo, output format, solver settings)
 
     def __str__(self) -> str:
         shown = repr(self.value)
@@ -85,8 +86,10 @@ class ImportRecord:
             self.sources[path] = source
         return value
 
-    def drop(self, source: Source, value: Any, reason: str) -> None:
-        self.dropped.append(Dropped(source, value, reason))
+    def drop(self, source: Source, value: Any, reason: str, *, significant: bool = True) -> None:
+        """Record an input that is not carried over; ``significant=False`` for inputs without effect
+        on the results (printed by convert only)."""
+        self.dropped.append(Dropped(source, value, reason, significant))
 
     def substitute(self, message: str) -> None:
         self.substitutions.append(message)
