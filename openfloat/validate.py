@@ -6,7 +6,9 @@ what is compared: a free-decay natural frequency of a DOF against a key of
 period with ``compare: period_s`` (the reference key then names a period in s). A check with
 ``tolerance: null`` is reported, not judged. ``kind: modes`` compares the frequency of the
 first mode whose ``openfloat modes`` label starts with ``mode`` (e.g. 'tower FA1') instead of a
-free decay (one eigen-analysis per deck, shared by the checks of a case).
+free decay (one eigen-analysis per deck, shared by the checks of a case). A case with
+``kind: openfast`` runs an OpenFAST deck through the importer and compares per-channel means and
+standard deviations with OpenFAST's own .out of the same deck (:func:`openfast_rows`).
 """
 
 from __future__ import annotations
@@ -52,6 +54,9 @@ def run_validation(names: list[str] | None = None, *, cases_dir: str | Path | No
         if not (case / "checks.yaml").is_file():
             raise DeckError(f"no validation case '{name}'", file=str(root), expected="one of " + ", ".join(available))
         spec = yaml.safe_load((case / "checks.yaml").read_text())
+        if spec.get("kind") == "openfast":          # against OpenFAST's own output of the same deck
+            rows += openfast_rows(name, case, spec)
+            continue
         section = published[spec["published"]]
         kinds = ("free_decay", "static_restoring", "modes")
         for chk in spec["checks"]:
@@ -188,3 +193,61 @@ def modes_row(name: str, case: Path, spec: dict, chk: dict, section: dict, pub_f
     tol = chk.get("tolerance")
     return {"case": name, "quantity": chk["quantity"], "reference": ref, "computed": computed, "rel_error": rel,
             "tolerance": tol, "compare": compare, "passed": None if tol is None else bool(abs(rel) <= tol)}
+
+
+def _reference_path(value: str, case: Path) -> Path:
+    if value.startswith("{reference}"):
+        return reference_root() / value[len("{reference}"):].lstrip("/\\")
+    p = Path(value)
+    return p if p.is_absolute() else case / p
+
+
+def openfast_rows(name: str, case: Path, spec: dict, *, outdir: str | Path | None = None) -> list[dict]:
+    """Case kind ``openfast``: run ``deck`` (an OpenFAST .fst, imported unchanged; ``{reference}`` or
+    ``rosco:`` paths) and compare ``channels`` with ``openfast_output`` over ``window`` [s] (default: the
+    last 150 s, or the whole run when shorter, as the reference README states). A row per channel and
+    statistic: quantity '<channel> mean' (tolerance 2 %, or the absolute near-zero tolerance) and
+    '<channel> std' (15 %); reference = OpenFAST's value."""
+    import tempfile
+
+    from openfloat.analysis.openfast_comparison import MEAN_TOL, STD_TOL, compare_records
+    from openfloat.io.out_file import read_out_dataframe
+    from openfloat.simulation import run
+
+    deck = spec["deck"]
+    if deck.startswith("rosco:"):
+        from openfloat.io.rosco_data import rosco_test_cases_dir
+        deck_path = rosco_test_cases_dir() / deck[len("rosco:"):]
+    else:
+        deck_path = _reference_path(deck, case)
+    ref_path = _reference_path(spec["openfast_output"], case)
+    if not ref_path.is_file():
+        raise DeckError("OpenFAST output not found", file=str(case / "checks.yaml"), key="openfast_output",
+                        value=str(ref_path), expected="an OpenFAST .out under $OPENFLOAT_REFERENCE")
+    ref = read_out_dataframe(ref_path)
+    with tempfile.TemporaryDirectory() as tmp:
+        result = run(deck_path, outdir=outdir or tmp, t_max=spec.get("t_max"))
+        ours = result.to_dataframe()
+    t_end = float(min(ref["Time"].iloc[-1], ours["Time"].iloc[-1]))
+    window = tuple(spec.get("window", (max(0.0, t_end - 150.0), t_end)))
+    cmp = compare_records(ref, ours, spec["channels"], window, deterministic=bool(spec.get("deterministic")))
+    rows = []
+    for c in cmp:
+        mean_tol = MEAN_TOL if c.mean_error_kind == "relative" else None
+        rows.append({"case": name, "quantity": f"{c.channel} mean", "reference": c.openfast_mean,
+                     "computed": c.ours_mean, "rel_error": c.mean_error if mean_tol else 0.0,
+                     "abs_error": c.ours_mean - c.openfast_mean, "tolerance": mean_tol,
+                     "criterion": c.mean_error_kind, "passed": c.mean_ok})
+        if c.std_error is not None:
+            rows.append({"case": name, "quantity": f"{c.channel} std", "reference": c.openfast_std,
+                         "computed": c.ours_std, "rel_error": c.std_error, "tolerance": STD_TOL,
+                         "passed": c.std_ok})
+        if c.series_error is not None:
+            rows.append({"case": name, "quantity": f"{c.channel} series", "reference": 0.0,
+                         "computed": c.series_error, "rel_error": c.series_error, "tolerance": None,
+                         "passed": None})
+    missing = [ch for ch in spec["channels"] if ch.lower() not in {c.channel.lower() for c in cmp}]
+    for ch in missing:
+        rows.append({"case": name, "quantity": f"{ch} (not written by openfloat)", "reference": float("nan"),
+                     "computed": float("nan"), "rel_error": float("nan"), "tolerance": None, "passed": False})
+    return rows

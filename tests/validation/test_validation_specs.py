@@ -24,6 +24,17 @@ def test_checks_spec_is_runnable(name):
         pytest.skip(f"published figures not found: {pub}")
     case = PROJECT_ROOT / "validation" / name
     spec = yaml.safe_load((case / "checks.yaml").read_text())
+    if spec.get("kind") == "openfast":          # OpenFAST deck against OpenFAST's own output
+        from openfloat.validate import _reference_path
+
+        assert spec["channels"] and all(isinstance(c, str) for c in spec["channels"]), name
+        out = _reference_path(spec["openfast_output"], case)
+        if not out.is_file():
+            pytest.skip(f"OpenFAST output not found: {out}")
+        header = out.read_text().splitlines()
+        names = next(ln.split() for ln in header if ln.startswith("Time"))
+        assert set(spec["channels"]) <= set(names), set(spec["channels"]) - set(names)
+        return
     if "deck" in spec:
         assert (case / spec["deck"]).is_file(), spec["deck"]
     section = yaml.safe_load(pub.read_text())[spec["published"]]
