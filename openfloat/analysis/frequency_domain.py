@@ -35,6 +35,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from openfloat.analysis.wet_modes import WetMode
 from openfloat.core.errors import DeckError
 
 G_STD = 9.80665
@@ -44,7 +45,7 @@ DOFS = ("surge", "sway", "heave", "roll", "pitch", "yaw")
 __all__ = ["HydroCoefficients", "FrequencyDomainModel", "SeaStateResponse", "point_rao",
            "response_spectrum", "rms", "linearise_drag", "sea_state_response", "make_spectrum",
            "default_omega", "issc_t1_from_tp", "RaoAnalysis", "rao_analysis", "WetMode",
-           "frequency_dependent_modes", "linearisation_deck"]
+           "frequency_dependent_modes", "linearisation_deck", "deck_hydro_coefficients"]
 
 
 # --------------------------------------------------------------------------------------------
@@ -448,63 +449,33 @@ def rao_analysis(deck, *, heading_deg: float = 0.0, omega=None, external_load=No
 # --------------------------------------------------------------------------------------------
 # natural frequencies with frequency-dependent added mass
 # --------------------------------------------------------------------------------------------
-@dataclass
-class WetMode:
-    frequency_hz: float      # w_n / 2 pi with K phi = w_n^2 (M + A(w_n)) phi
-    damping_ratio: float     # phi^T (B(w_n) + D_lin) phi / (2 w_n phi^T (M + A(w_n)) phi)
-    label: str
-    shape: np.ndarray        # (6,) real, max-normalised
-    iterations: int
-
-    def to_dict(self) -> dict:
-        return {"frequency_hz": float(self.frequency_hz), "damping_ratio": float(self.damping_ratio),
-                "label": self.label}
-
-
 def frequency_dependent_modes(model: FrequencyDomainModel, *, tol: float = 1e-8, max_iter: int = 100) -> list:
-    """Undamped natural frequencies with A(w) evaluated at each mode's own frequency.
+    """Natural modes of the 6-DOF model with A(w), B(w) at each mode's own frequency.
 
-    For each mode of K phi = w^2 (M + A(w0)) phi (w0 from A_inf), iterate w_{k+1} = eigenvalue of
-    (K, M + A(w_k)) whose eigenvector matches the mode best (modal assurance criterion) until
-    |w_{k+1} - w_k| < tol w_k. Damping ratio from the radiation + linear damping at w_n
-    (modal, off-diagonal modal damping neglected). Modes with zero stiffness are skipped.
+    Fixed point w_{k+1} = |lambda(w_k)| of the damped eigenproblem of (M + A(w), B(w) + D_lin, K),
+    the mode followed by the modal assurance criterion (openfloat.analysis.wet_modes). Returns
+    :class:`~openfloat.analysis.wet_modes.WetMode` (frequency_hz, damping_ratio, label, shape,
+    iterations, converged). Modes with zero stiffness are skipped.
     """
-    from scipy.linalg import eig
+    from openfloat.analysis.wet_modes import wet_modes
 
-    idx = np.flatnonzero(model.enabled)
-    K = model.K[np.ix_(idx, idx)]
-    M = model.M[np.ix_(idx, idx)]
+    return wet_modes(model.M, model.K, model.D_lin, model.hydro, enabled=model.enabled, labels=DOFS,
+                     tol=tol, max_iter=max_iter)
 
-    def solve(Am):
-        lam, vec = eig(K, M + Am[np.ix_(idx, idx)])
-        return np.real(lam), np.real(vec)
 
-    Ainf = model.hydro.A_inf if model.hydro.frequency_dependent else model.hydro.added_mass(1.0)[0]
-    lam0, vec0 = solve(Ainf)
-    out = []
-    m_diag = np.abs(np.diag(M + Ainf[np.ix_(idx, idx)]))
-    for k in np.argsort(lam0):
-        if lam0[k] <= 0:
-            continue
-        phi = vec0[:, k]
-        w = math.sqrt(lam0[k])
-        it = 0
-        for it in range(1, max_iter + 1):
-            lam, vec = solve(model.hydro.added_mass(w)[0])
-            mac = np.abs(vec.T @ phi) ** 2 / (np.sum(vec**2, axis=0) * (phi @ phi))
-            j = int(np.argmax(np.where(lam > 0, mac, -1)))
-            w_new = math.sqrt(lam[j])
-            phi = vec[:, j]
-            if abs(w_new - w) < tol * w:
-                w = w_new
-                break
-            w = w_new
-        Mt = M + model.hydro.added_mass(w)[0][np.ix_(idx, idx)]
-        Bt = (model.hydro.damping(w)[0] + model.D_lin)[np.ix_(idx, idx)]
-        zeta = float(phi @ Bt @ phi / (2.0 * w * (phi @ Mt @ phi)))
-        e = m_diag * phi**2
-        full = np.zeros(6)
-        full[idx] = phi / phi[np.argmax(np.abs(phi))]
-        out.append(WetMode(w / (2 * math.pi), zeta, DOFS[idx[int(np.argmax(e))]], full, it))
-    out.sort(key=lambda m: m.frequency_hz)
-    return out
+def deck_hydro_coefficients(sim, deck) -> tuple:
+    """(HydroCoefficients | None, A_inf in the glue's mass) of the deck's potential-flow hydro.
+
+    The coefficients are those the hydro module of ``sim`` read (WAMIT files or Capytaine hull),
+    frequency dependent when the deck (``deck``, as given, not the linearisation deck) has a
+    radiation model; None when the deck has no potential flow.
+    """
+    hyd = deck.data.get("hydro")
+    if hyd is None:
+        return None, False
+    data = next((slot.p.potential for slot in sim.loaders
+                 if slot.section == "hydro" and getattr(slot.p, "potential", None) is not None), None)
+    if data is None or getattr(data, "A", None) is None or getattr(data, "omega", None) is None:
+        return None, False
+    hc = HydroCoefficients.from_wamit(data, frequency_dependent=hyd["radiation"]["method"] != "none")
+    return hc, hyd["added_mass"] == "wamit_infinite"

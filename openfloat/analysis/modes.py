@@ -103,14 +103,29 @@ def equilibrium(sim, *, max_iter: int = 30, tol: float = 1e-10, skip=()):
 
 
 def modes(deck, *, rotor_speed_rpm: float | None = None, overrides: dict | None = None,
-          n_max: int | None = None) -> list[dict]:
-    """Natural frequencies of a deck: list of {frequency_hz, damping_ratio, label, ...} sorted by
-    frequency (see module docstring)."""
+          n_max: int | None = None, added_mass: str = "frequency") -> list[dict]:
+    """Natural frequencies of a deck: list of {frequency_hz, damping_ratio, label, added_mass,
+    iterations, ...} sorted by frequency (see module docstring).
+
+    added_mass: 'frequency' (default): a floating deck with potential-flow radiation is linearised
+    with the radiation memory off and its modes are iterated with A(w_n), B(w_n) at each mode's own
+    frequency (openfloat.analysis.wet_modes); 'infinite': eigenvalues of the state space with the
+    infinite-frequency added mass A_inf (the deck as given). Decks without frequency-dependent
+    radiation give the A_inf modes either way (entries say which: added_mass 'A_inf' / 'A(w_n)')."""
+    from openfloat.analysis.frequency_domain import deck_hydro_coefficients, linearisation_deck
     from openfloat.glue.linearize import OperatingPoint, linearize, modal_analysis
     from openfloat.glue.simulation import Simulation
     from openfloat.io.deck import Deck, load_deck
 
+    if added_mass not in ("frequency", "infinite"):
+        raise DeckError("unknown added-mass option", key="added_mass", value=added_mass,
+                        expected="frequency | infinite")
     d = deck if isinstance(deck, Deck) else load_deck(deck, overrides=overrides)
+    base = d
+    hyd = d.data.get("hydro")
+    wet = added_mass == "frequency" and hyd is not None and hyd["radiation"]["method"] != "none"
+    if wet:
+        d, base = linearisation_deck(d)
     sim = Simulation(d, t_max=d.data["simulation"]["dt"])
     st = sim.structure
     mod = st.module
@@ -137,13 +152,23 @@ def modes(deck, *, rotor_speed_rpm: float | None = None, overrides: dict | None 
         # speed kept (free-free drivetrain when the generator DOF is on); with a held rotor speed
         # this is the instantaneous linearisation at the deck azimuth
         lin.A[:, names.index("GeAz")] = 0.0
-    res = modal_analysis(lin, labels=names)
+    res = None
+    if wet:
+        hc, a_inf_in_mass = deck_hydro_coefficients(sim, base)
+        if hc is not None and hc.frequency_dependent:
+            from openfloat.analysis.wet_modes import wet_modes_of_linear_model
+
+            res = wet_modes_of_linear_model(lin, hc, a_inf_in_mass=a_inf_in_mass, labels=names)
+    if res is None:
+        res = modal_analysis(lin, labels=names)
     m_diag = np.abs(np.diag(lin.M_eff))
     out = []
     for m in res:
         label, groups = label_mode(names, m_diag, m.shape)
         out.append({"frequency_hz": float(m.frequency_hz), "damping_ratio": float(m.damping_ratio),
-                    "label": label, "damped_frequency_hz": float(m.damped_frequency_hz),
+                    "label": label, "added_mass": getattr(m, "added_mass", "A_inf"),
+                    "iterations": int(getattr(m, "iterations", 0)), "converged": bool(getattr(m, "converged", True)),
+                    "damped_frequency_hz": float(m.damped_frequency_hz),
                     "participation": {k: round(v, 4) for k, v in sorted(groups.items(), key=lambda kv: -kv[1])
                                       if v > 1e-3}})
     if n_max is not None:
@@ -161,10 +186,14 @@ def find_mode(result: list[dict], label_start: str, *, nth: int = 0) -> dict:
 
 
 def format_table(result: list[dict]) -> str:
-    lines = [f"{'#':>3} {'f [Hz]':>10} {'T [s]':>9} {'zeta [-]':>9}  label"]
+    wet = any(m.get("added_mass") == "A(w_n)" for m in result)
+    lines = [f"{'#':>3} {'f [Hz]':>10} {'T [s]':>9} {'zeta [-]':>9}" + (f" {'iter':>4}" if wet else "") + "  label"]
     for i, m in enumerate(result, 1):
         f = m["frequency_hz"]
-        lines.append(f"{i:>3} {f:>10.4f} {1 / f if f > 0 else math.inf:>9.3f} {m['damping_ratio']:>9.4f}  {m['label']}")
+        it = (f" {m.get('iterations', 0):>4d}" if wet else "") + ("" if m.get("converged", True) else " NOT CONVERGED")
+        lines.append(f"{i:>3} {f:>10.4f} {1 / f if f > 0 else math.inf:>9.3f} {m['damping_ratio']:>9.4f}{it}  {m['label']}")
+    lines.append("added mass: " + ("A(w_n), B(w_n) at each mode's frequency (--added-mass infinite: A_inf)" if wet
+                                   else "infinite-frequency A_inf (state space)"))
     return "\n".join(lines)
 
 

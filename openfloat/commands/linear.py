@@ -57,14 +57,12 @@ def linearize_deck(deck_path, *, thrust: float = 0.0, hub_height: float | None =
     """Modes of a deck: (state-space modes with A_inf, frequency-dependent modes or None, op, lin).
 
     State-space modes use the infinite-frequency added mass and the deck's linear damping; where the
-    deck has WAMIT radiation, the modes are also given with A(w_n), B(w_n) at each mode's frequency.
+    deck has potential-flow radiation (WAMIT files or a Capytaine hull), the modes are also given with
+    A(w_n), B(w_n) at each mode's own frequency (openfloat.analysis.wet_modes; rigid or elastic
+    structure, through the platform load-port Jacobian).
     """
-    from openfloat.analysis.frequency_domain import (
-        FrequencyDomainModel,
-        HydroCoefficients,
-        frequency_dependent_modes,
-        linearisation_deck,
-    )
+    from openfloat.analysis.frequency_domain import deck_hydro_coefficients, linearisation_deck
+    from openfloat.analysis.wet_modes import wet_modes_of_linear_model
     from openfloat.glue.linearize import linearize, modal_analysis, static_equilibrium, thrust_load
     from openfloat.glue.simulation import Simulation
 
@@ -78,17 +76,20 @@ def linearize_deck(deck_path, *, thrust: float = 0.0, hub_height: float | None =
     lin = linearize(sim, op)
     modes = modal_analysis(lin)
     wet = None
-    hyd = base.data.get("hydro")
-    if hyd is not None and hyd.get("wamit") is not None and hyd["radiation"]["method"] != "none" and lin.n_dof == 6:
-        from openfloat.io.wamit import read_wamit
-
-        env = base.data["environment"]
-        wam = read_wamit(hyd["wamit"], rho=env["water_density"], g=env["gravity"], ulen=hyd["wamit_ulen"],
-                         require=(".1",))
-        hc = HydroCoefficients.from_wamit(wam)
-        model = FrequencyDomainModel.from_linear_model(lin, hc, wamit_added_mass_in_mass=hyd["added_mass"] == "wamit_infinite")
-        wet = frequency_dependent_modes(model)
+    hc, a_inf_in_mass = deck_hydro_coefficients(sim, base)
+    if hc is not None and hc.frequency_dependent:
+        wet = wet_modes_of_linear_model(lin, hc, a_inf_in_mass=a_inf_in_mass)
     return modes, wet, op, lin
+
+
+def selected_modes(modes, wet, added_mass: str):
+    """(modes, tag) for ``--added-mass``: 'frequency' -> the A(w_n) modes when the deck has frequency-dependent
+    radiation (else the state-space modes, tagged so), 'infinite' -> the state-space modes with A_inf."""
+    if added_mass == "frequency" and wet:
+        return wet, "A(w_n), B(w_n) + linear damping"
+    if added_mass == "frequency":
+        return modes, "A_inf, linear damping: the deck has no frequency-dependent radiation"
+    return modes, "A_inf, linear damping"
 
 
 # ------------------------------------------------------------------------------------------ commands
@@ -145,22 +146,28 @@ def cmd_linearize(args) -> int:
         from openfloat.viz.campbell import campbell_figure
 
         sweep = [float(v) for v in args.thrust_sweep.split(",")] if args.thrust_sweep else [0.0, args.thrust or 0.0]
-        per = [linearize_deck(args.deck, thrust=t, hub_height=args.hub_height)[0] for t in sweep]
+        per = [selected_modes(*linearize_deck(args.deck, thrust=t, hub_height=args.hub_height)[:2], args.added_mass)[0]
+               for t in sweep]
         campbell_figure(np.asarray(sweep) / 1e3, per, path=args.campbell, x_label="mean rotor thrust [kN]",
                         title=deck.name)
+    chosen, tag = selected_modes(modes, wet, args.added_mass)
     if args.json:
-        print(json.dumps([m.to_dict() for m in (wet if (wet and args.added_mass == "frequency") else modes)]))
+        print(json.dumps([m.to_dict() | {"added_mass": getattr(m, "added_mass", "A_inf"),
+                                         "iterations": getattr(m, "iterations", 0)} for m in chosen]))
         return 0
     off = op.offset
     print(f"operating point: surge {off[0]:.4g} m, heave {off[2]:.4g} m, pitch {math.degrees(off[4]):.4g} deg "
           f"(Newton iterations {op.iterations}, residual {op.residual:.3g} N)")
-    print(f"{'mode':<8} {'f_n [Hz]':>10} {'T_n [s]':>9} {'zeta [%]':>9}   (A_inf, linear damping)")
-    for m in modes:
-        print(f"{m.label:<8} {m.frequency_hz:>10.5f} {m.period_s:>9.3f} {100 * m.damping_ratio:>9.3f}")
-    if wet:
-        print(f"{'mode':<8} {'f_n [Hz]':>10} {'T_n [s]':>9} {'zeta [%]':>9}   (A(w_n), B(w_n) + linear damping)")
-        for m in wet:
-            print(f"{m.label:<8} {m.frequency_hz:>10.5f} {1 / m.frequency_hz:>9.3f} {100 * m.damping_ratio:>9.3f}")
+    wet_table = chosen is wet
+    print(f"{'mode':<8} {'f_n [Hz]':>10} {'T_n [s]':>9} {'zeta [%]':>9}" + (f" {'iter':>5}" if wet_table else "")
+          + f"   ({tag})")
+    for m in chosen:
+        line = f"{m.label:<8} {m.frequency_hz:>10.5f} {m.period_s:>9.3f} {100 * m.damping_ratio:>9.3f}"
+        if wet_table:
+            line += f" {m.iterations:>5d}" + ("" if m.converged else "  NOT CONVERGED")
+        print(line)
+    if wet_table:
+        print("(--added-mass infinite: the state-space modes with the infinite-frequency added mass A_inf)")
     if args.campbell:
         print(f"wrote {args.campbell}")
     return 0
@@ -240,8 +247,9 @@ def register(subparsers) -> None:
     p.add_argument("deck")
     _load_options(p)
     p.add_argument("--json", action="store_true", help="print a JSON list of {frequency_hz, damping_ratio, label}")
-    p.add_argument("--added-mass", choices=("infinite", "frequency"), default="infinite",
-                   help="JSON modes with A_inf (state space) or with A(w_n) at each mode's frequency")
+    p.add_argument("--added-mass", choices=("frequency", "infinite"), default="frequency",
+                   help="modes with A(w_n), B(w_n) at each mode's own frequency (default, when the deck has "
+                        "frequency-dependent radiation) or the state-space modes with the infinite-frequency A_inf")
     p.add_argument("--campbell", default=None, help="write a Campbell diagram (frequencies vs mean thrust) to FILE")
     p.add_argument("--thrust-sweep", default=None, help="comma-separated mean thrusts [N] for --campbell")
     p.add_argument("--wind-sweep", default=None, help="comma-separated wind speeds [m/s] for --campbell with --wind")

@@ -1,6 +1,7 @@
 """``openfloat modes DECK [--json] [--rpm RPM]``: natural frequencies of the linearised structure
 (with hydrostatics, added mass and mooring stiffness when the deck is floating); see
-openfloat.analysis.modes. JSON: a list of {frequency_hz, damping_ratio, label}."""
+openfloat.analysis.modes. JSON: a list of {frequency_hz, damping_ratio, label, added_mass, iterations};
+``--added-mass infinite`` gives the state-space modes with A_inf instead of A(w_n)."""
 
 from __future__ import annotations
 
@@ -10,10 +11,11 @@ import json
 def cmd_modes(args) -> int:
     from openfloat.analysis.modes import format_table, modes
 
-    result = modes(args.deck, rotor_speed_rpm=args.rpm, n_max=args.n)
+    result = modes(args.deck, rotor_speed_rpm=args.rpm, n_max=args.n, added_mass=args.added_mass)
     if args.json:
         print(json.dumps([{"frequency_hz": m["frequency_hz"], "damping_ratio": m["damping_ratio"],
-                           "label": m["label"]} for m in result], indent=1))
+                           "label": m["label"], "added_mass": m["added_mass"], "iterations": m["iterations"]}
+                          for m in result], indent=1))
     else:
         print(format_table(result))
     return 0
@@ -26,4 +28,7 @@ def register(subparsers) -> None:
     p.add_argument("--rpm", type=float, default=None,
                    help="rotor speed [rpm] held during the linearisation (default: rotor at rest)")
     p.add_argument("-n", type=int, default=None, help="print only the n lowest modes")
+    p.add_argument("--added-mass", choices=("frequency", "infinite"), default="frequency",
+                   help="floating decks: A(w_n), B(w_n) iterated at each mode's frequency (default) or the "
+                        "infinite-frequency added mass A_inf of the state space")
     p.set_defaults(func=cmd_modes)

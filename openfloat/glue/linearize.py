@@ -105,6 +105,7 @@ class LinearModel:
     enabled: np.ndarray = field(default_factory=lambda: np.ones(6, bool))
     steps: np.ndarray | None = None
     n_rhs: int = 0
+    J_load: np.ndarray | None = None  # (6, n) platform load-port Jacobian at op (frequency-dependent hydro)
 
     @property
     def n_dof(self) -> int:
@@ -378,7 +379,7 @@ def linearize(sim, op: OperatingPoint | None = None, *, outputs=(), t: float = 0
     D = np.zeros((ny, 6))
     units = tuple(all_units[i] for i in idx_out)
     return LinearModel(A, B, C, D, M_eff, M_s, op, _state_names(sim), INPUT_NAMES, tuple(outputs), units,
-                       enabled, h, getattr(sim, "n_eval", 0) - n0)
+                       enabled, h, getattr(sim, "n_eval", 0) - n0, np.array(J, float, copy=True))
 
 
 # --------------------------------------------------------------------------------------------

@@ -77,6 +77,7 @@ class HydroParams:
     exc_series: bool = False
     exc_T: tuple = None     # (c_re.T, c_im.T) contiguous (n, n_c): layout of the per-evaluation sum
     drift_T: tuple = None   # (P.T, Q.T) contiguous
+    potential: object = None  # WamitData (files or Capytaine) or None: A(w), B(w) for linear analyses only
 
 
 @dataclass
@@ -261,7 +262,8 @@ class HydroModule(Module):
                         cur=np.ascontiguousarray(sea.current.params()), info=info, series=series,
                         exc_series=bool(ser_exc),
                         exc_T=(np.ascontiguousarray(exc[4].T), np.ascontiguousarray(exc[5].T)),
-                        drift_T=(np.ascontiguousarray(drift[6].T), np.ascontiguousarray(drift[7].T)))
+                        drift_T=(np.ascontiguousarray(drift[6].T), np.ascontiguousarray(drift[7].T)),
+                        potential=wamit)
         loads = LoadMesh.zeros(1, with_jacobian=True)
         loads.acc_jacobian[:] = -A_inf
         ne = mor.n_elements if mor is not None else 0
