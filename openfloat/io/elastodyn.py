@@ -27,7 +27,8 @@ from pathlib import Path
 import numpy as np
 
 from openfloat.core.errors import DataFileError
-from openfloat.io.openfast_keyfile import KeyFile, _canon, openfast_path  # noqa: F401  (KeyFile re-exported)
+from openfloat.io.openfast_keyfile import KeyFile, _canon, openfast_path
+from openfloat.modules.structure.mode_shapes import MODE_SHAPE_SUM_TOL  # noqa: F401  (KeyFile re-exported)
 
 def _check_fraction(kf: KeyFile, name: str, x: np.ndarray, line: int) -> None:
     if abs(x[0]) > 1e-6 or abs(x[-1] - 1.0) > 1e-6 or np.any(np.diff(x) <= 0):
@@ -43,10 +44,10 @@ def _check_positive(kf: KeyFile, name: str, x: np.ndarray, line: int) -> None:
 
 def _coeffs(kf: KeyFile, stem: str) -> np.ndarray:
     c = np.array([kf.get(f"{stem}({i})") for i in range(2, 7)])
-    if abs(c.sum() - 1.0) > 1e-3 + 1e-9:  # ElastoDyn's own tolerance (a file at 0.999 passes)
+    if abs(c.sum() - 1.0) > MODE_SHAPE_SUM_TOL:
         raise DataFileError(f"mode-shape coefficients {stem}(2..6) must sum to 1",
                             file=str(kf.path), key=f"{stem}(2)", line=kf.line_of(f"{stem}(2)"),
-                            value=float(c.sum()), expected="1 +/- 0.001")
+                            value=float(c.sum()), expected=f"1 +/- {MODE_SHAPE_SUM_TOL:g} (ElastoDyn's own check)")
     return c
 
 

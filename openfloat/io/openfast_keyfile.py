@@ -35,7 +35,34 @@ def openfast_path(name: str, relative_to: Path) -> Path:
     p = Path(*PureWindowsPath(raw).parts) if "\\" in raw else Path(raw)
     if not p.is_absolute():
         p = Path(relative_to) / p
-    return Path(os.path.normpath(str(p)))
+    p = Path(os.path.normpath(str(p)))
+    if not p.exists():
+        p = _case_insensitive(p)
+    return p
+
+
+def _case_insensitive(p: Path) -> Path:
+    """``p`` found with a case-insensitive match of each missing component, as on Windows (where many
+    OpenFAST decks are written: 'Cylinder_AeroDyn15.dat' naming 'Cylinder_Aerodyn15.dat'); a warning
+    says so. Returns ``p`` unchanged when there is no unique match."""
+    import warnings
+
+    parts = p.parts
+    cur = Path(parts[0])
+    for i, part in enumerate(parts[1:], start=1):
+        nxt = cur / part
+        if not nxt.exists():
+            try:
+                hits = [c for c in cur.iterdir() if c.name.lower() == part.lower()]
+            except OSError:
+                return p
+            if len(hits) != 1:
+                return p
+            nxt = hits[0]
+        cur = nxt
+    warnings.warn(f"{p} does not exist; using {cur} (names matched without regard to case, as on Windows)",
+                  stacklevel=3)
+    return cur
 
 
 def _canon(key: str) -> str:

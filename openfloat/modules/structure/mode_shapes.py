@@ -68,12 +68,16 @@ def shape_function(x_norm, coeffs, flex_length: float = 1.0, deriv: int = 0) -> 
     return out
 
 
+# ElastoDyn_IO.f90 ValidateModeShapeCoeffs: |sum(c2..c6) - 1| > 0.0015 is a fatal input error
+MODE_SHAPE_SUM_TOL = 0.0015
+
+
 def check_coefficients(coeffs, name: str = "mode shape") -> np.ndarray:
-    """Raise DeckError unless the coefficients sum to 1 within ElastoDyn's 0.001."""
+    """Raise DeckError unless the coefficients sum to 1 within ElastoDyn's 0.0015."""
     c = np.asarray(coeffs, float)
-    if c.shape[-1] != 5 or np.any(np.abs(c.sum(-1) - 1.0) > 1e-3 + 1e-9):
+    if c.shape[-1] != 5 or np.any(np.abs(c.sum(-1) - 1.0) > MODE_SHAPE_SUM_TOL):
         raise DeckError("mode-shape coefficients must be 5 numbers summing to 1", key=name,
-                        value=c.tolist(), expected="sum(c2..c6) = 1 +/- 0.001")
+                        value=c.tolist(), expected=f"sum(c2..c6) = 1 +/- {MODE_SHAPE_SUM_TOL:g} (ElastoDyn's check)")
     return c
 
 
