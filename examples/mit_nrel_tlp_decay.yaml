@@ -31,4 +31,4 @@ mooring:
   model: tendons
   tendons:
     - {fairlead: [27.0, 0.0, -47.89], anchor: [27.0, 0.0, -200.0], unstretched_length: 151.73, ea: 1.5e9,
-       mass_per_length: 116.027, diameter: 0.127, headings_deg: [0, 270, 180, 90, 0, 270, 180, 90]}
+       mass_per_length: 116.027, diameter: 0.127, headings_deg: [0, 90, 180, 270, 0, 90, 180, 270]}

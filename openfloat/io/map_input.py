@@ -4,9 +4,9 @@ Sections: ``LINE DICTIONARY`` (LineType Diam MassDenInAir EA CB CIntDamp Ca Cdn 
 ``NODE PROPERTIES`` (ID Attachment X Y Z M B FX FY FZ; Attachment fix / vessel / connect; ``depth`` for
 Z means the seabed; ``#`` marks values MAP solves for, optionally followed by an initial guess),
 ``LINE PROPERTIES`` (ID LineType UnstrLen NodeAnch NodeFair Flags) and ``SOLVER OPTIONS``.
-The ``repeat a1 a2 ...`` option replicates every node and line rotated about the z axis by each angle
-[deg], as MAP++ does.  The water depth is not in a MAP file (OpenFAST passes HydroDyn's), so it is an
-argument.
+The ``repeat a1 a2 ...`` option replicates every node and line turned about the z axis by each angle
+[deg] CLOCKWISE seen from above, as MAP++ does (:func:`~openfloat.modules.mooring.line_types.repeat_about_z`).
+The water depth is not in a MAP file (OpenFAST passes HydroDyn's), so it is an argument.
 """
 
 from __future__ import annotations
@@ -14,10 +14,9 @@ from __future__ import annotations
 from dataclasses import replace
 from pathlib import Path
 
-import numpy as np
 
 from openfloat.core.errors import DeckError
-from openfloat.modules.mooring.line_types import MooringSpec
+from openfloat.modules.mooring.line_types import MooringSpec, repeat_about_z
 
 from .moordyn_input import _read_lines, _read_points, _read_types, split_sections
 
@@ -52,19 +51,7 @@ def read_map_input(path, *, depth: float, rho: float = 1025.0, g: float = 9.8066
         else:
             options[word] = t[1:] if len(t) > 1 else True
     if repeats:
-        base_pts, base_lines = list(points), list(lines)
-        pid_off = max(p.id for p in base_pts)
-        lid_off = max(ln.id for ln in base_lines)
-        for k, ang in enumerate(repeats, start=1):
-            c, s = np.cos(np.radians(ang)), np.sin(np.radians(ang))
-            for p in base_pts:
-                x, y, z = p.position
-                fx, fy, fz = p.force
-                points.append(replace(p, id=p.id + k * pid_off, position=(c * x - s * y, s * x + c * y, z),
-                                      force=(c * fx - s * fy, s * fx + c * fy, fz)))
-            for ln in base_lines:
-                lines.append(replace(ln, id=ln.id + k * lid_off, point_a=ln.point_a + k * pid_off,
-                                     point_b=ln.point_b + k * pid_off))
+        points, lines = repeat_about_z(points, lines, repeats)
         options["repeat"] = repeats
     spec = MooringSpec(line_types=types, points=tuple(points), lines=tuple(lines), depth=float(depth), rho=rho,
                        g=g, options=options, source=file)

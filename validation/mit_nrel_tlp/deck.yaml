@@ -31,11 +31,11 @@ hydro:
   radiation: {method: convolution, t_cut: 60.0}
 mooring:
   model: tendons
-  tendons:                             # MAP++ file: 8 lines = 1 + 7 repeats at 270 180 90 0 270 180 90 deg
+  tendons:                             # MAP++ file: 8 lines = 1 + 7 repeats at 270 180 90 0 270 180 90 deg, turned clockwise (heading = -angle)
     - fairlead: [27.0, 0.0, -47.89]
       anchor: [27.0, 0.0, -200.0]
       unstretched_length: 151.73       # m
       ea: 1.5e9                        # N
       mass_per_length: 116.027         # kg/m in air
       diameter: 0.127                  # m
-      headings_deg: [0, 270, 180, 90, 0, 270, 180, 90]
+      headings_deg: [0, 90, 180, 270, 0, 90, 180, 270]

@@ -95,7 +95,9 @@ SYSTEM_SCHEMA = {
     "points": Field("list", schema=POINT, default=None, description="inline points"),
     "lines": Field("list", schema=LINE, default=None, description="inline lines"),
     "repeat_deg": Field("list", "deg", item_kind="float", default=[],
-                        description="copy every inline point and line rotated about z by each angle (MAP 'repeat')"),
+                        description="copy every inline point and line turned about z by each angle, clockwise "
+                                    "seen from above as MAP++'s 'repeat' (a line at +x repeated at 90 deg lands "
+                                    "at -y)"),
     "n_segments": Field("int", minimum=1, default=None,
                         description="segments per line for lines read from a MAP++ file (default 20)"),
     "mbl": Field("list", "N", item_kind="float", default=None,

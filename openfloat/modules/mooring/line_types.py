@@ -13,7 +13,7 @@ Point kinds:
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -131,3 +131,31 @@ class MooringSpec:
                 raise DeckError("line needs length > 0 and at least one segment", file=f,
                                 key=f"lines[{ln.id}]", value=(ln.length, ln.n_segments))
         return self
+
+
+def repeat_about_z(points, lines, angles_deg):
+    """MAP++'s ``repeat a1 a2 ...``: every point and line copied once per angle, turned about z
+    CLOCKWISE seen from above (MAP++ mapinit.c, expand_node_position_z / expand_node_force_z):
+
+        x' = x cos a + y sin a,    y' = -x sin a + y cos a      (same for the force FX, FY)
+
+    so a line at +x repeated at 90 deg lands at -y.  Copy k (1-based) of point i gets id
+    ``i + k * max(point ids)``, copy k of line j id ``j + k * max(line ids)`` with its end ids shifted
+    alike, which for ids 1..n is MAP++'s numbering (line 1 + k n is copy k of line 1).
+    Returns (points, lines) as new lists."""
+    points, lines = list(points), list(lines)
+    base_p, base_l = list(points), list(lines)
+    if not angles_deg or not base_p:
+        return points, lines
+    po = max(p.id for p in base_p)
+    lo = max((ln.id for ln in base_l), default=0)
+    for k, ang in enumerate(angles_deg, start=1):
+        c, s = np.cos(np.radians(ang)), np.sin(np.radians(ang))
+        for p in base_p:
+            x, y, z = (float(v) for v in p.position)
+            fx, fy, fz = (float(v) for v in p.force)
+            points.append(replace(p, id=p.id + k * po, position=(c * x + s * y, -s * x + c * y, z),
+                                  force=(c * fx + s * fy, -s * fx + c * fy, fz)))
+        for ln in base_l:
+            lines.append(replace(ln, id=ln.id + k * lo, point_a=ln.point_a + k * po, point_b=ln.point_b + k * po))
+    return points, lines

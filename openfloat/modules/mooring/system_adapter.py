@@ -20,7 +20,7 @@ from openfloat.core.contract import Context, Module
 from openfloat.core.errors import DeckError, SimulationDiverged
 
 from .failure import FailureMonitor, FailureSpec
-from .line_types import LineSpec, LineType, MooringSpec, PointSpec
+from .line_types import LineSpec, LineType, MooringSpec, PointSpec, repeat_about_z
 
 
 def deck_error(context: Context, key: str, msg: str, value=None, expected: str | None = None) -> DeckError:
@@ -102,15 +102,7 @@ def build_spec(config: dict, context: Context) -> MooringSpec:
                 raise deck_error(context, f"mooring.lines[{i}]", "line end refers to an unknown point", end,
                                  f"one of {ids}")
     if config.get("repeat_deg"):
-        base_p, base_l = list(points), list(lines)
-        po, lo = max(ids), max(ln.id for ln in base_l)
-        for k, ang in enumerate(config["repeat_deg"], start=1):
-            c, s = np.cos(np.radians(ang)), np.sin(np.radians(ang))
-            for p in base_p:
-                x, y, z = p.position
-                points.append(replace(p, id=p.id + k * po, position=(c * x - s * y, s * x + c * y, z)))
-            for ln in base_l:
-                lines.append(replace(ln, id=ln.id + k * lo, point_a=ln.point_a + k * po, point_b=ln.point_b + k * po))
+        points, lines = repeat_about_z(points, lines, config["repeat_deg"])   # MAP++'s clockwise turn
     spec = MooringSpec(line_types=types, points=tuple(points), lines=tuple(lines), depth=float(depth), rho=rho,
                        g=g, options={}, source=context.deck_file)
     try:
