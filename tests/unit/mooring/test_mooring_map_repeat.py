@@ -108,3 +108,51 @@ def test_mit_tlp_tensions_equal_openfast_map_output_line_by_line(reference):
     assert worst < 1e-5, f"largest relative tension difference {worst:.2e}"
     # the check discriminates: the two side tendons differ by more than 100x the tolerance
     assert abs(T[-1, 1] / T[-1, 3] - 1.0) > 1e-3
+
+
+def test_iea15_map_file_numbers_its_lines_as_the_moordyn_file_of_the_same_system():
+    """The rosco package describes the IEA-15 UMaineSemi mooring twice: a MAP++ file (one line at -x,
+    ``repeat 120 240``) and a MoorDyn file listing the three lines explicitly. Turned clockwise, MAP++'s
+    line k is MoorDyn's line k (fairleads and anchors within the 0.2 m rounding of the MoorDyn file)."""
+    from openfloat.io.moordyn_input import read_moordyn_input
+    from openfloat.io.rosco_data import rosco_test_cases_dir
+
+    base = rosco_test_cases_dir() / "IEA-15-240-RWT" / "IEA-15-240-RWT-UMaineSemi"
+    if not base.is_dir():
+        pytest.skip("rosco package test cases not installed")
+    mp = read_map_input(base / "IEA-15-240-RWT-UMaineSemi_MAP.dat", depth=200.0)
+    md = read_moordyn_input(base / "IEA-15-240-RWT-UMaineSemi_MoorDyn.dat", depth=200.0)
+    assert len(mp.lines) == len(md.lines) == 3
+
+    def ends(spec, ln):
+        return _pos(spec, ln.point_a), _pos(spec, ln.point_b)
+
+    for a, b in zip(mp.lines, md.lines):
+        (pa, pb), (qa, qb) = ends(mp, a), ends(md, b)
+        # MAP's anchor end is A; MoorDyn's file attaches A to the fixed point too
+        np.testing.assert_allclose(pa, qa, atol=0.25)
+        np.testing.assert_allclose(pb, qb, atol=0.25)
+
+
+def test_mit_tlp_hand_deck_tendons_follow_the_map_numbering(reference):
+    """validation/mit_nrel_tlp/deck.yaml (and the decks copied from it) list the tendons by hand (the
+    tendons model turns counter-clockwise by headings_deg): tendon k must sit where MAP++ puts line k."""
+    import yaml
+
+    from openfloat.core.paths import PROJECT_ROOT
+
+    spec = read_map_input(reference(*MIT_MAP), depth=200.0)
+    fair_map = [_pos(spec, ln.point_b) for ln in spec.lines]
+    anch_map = [_pos(spec, ln.point_a) for ln in spec.lines]
+    for deck in ("validation/mit_nrel_tlp/deck.yaml", "validation/mit_nrel_tlp/deck_rigid.yaml",
+                 "examples/mit_nrel_tlp_jonswap.yaml", "examples/mit_nrel_tlp_decay.yaml"):
+        raw = yaml.safe_load((PROJECT_ROOT / deck).read_text())
+        fair, anch = [], []
+        for t in raw["mooring"]["tendons"]:
+            for h in t["headings_deg"]:
+                c, s = np.cos(np.radians(h)), np.sin(np.radians(h))
+                Rz = np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+                fair.append(Rz @ np.array(t["fairlead"], float))
+                anch.append(Rz @ np.array(t["anchor"], float))
+        np.testing.assert_allclose(fair, fair_map, atol=1e-9, err_msg=deck)
+        np.testing.assert_allclose(anch, anch_map, atol=1e-9, err_msg=deck)
