@@ -19,13 +19,15 @@ REGISTRY: dict[str, dict[str, str]] = {
                "turbulent_box": "openfloat.modules.inflow.module:TurbulentBoxInflow",
                "bts": "openfloat.modules.inflow.module:BtsInflow",
                "iec_event": "openfloat.modules.inflow.module:IecEventInflow",
-               "npd": "openfloat.modules.inflow.module:NpdInflow"},
+               "npd": "openfloat.modules.inflow.module:NpdInflow",
+               "uniform_file": "openfloat.modules.inflow.module:UniformFileInflow"},
     "aero": {"bem": "openfloat.modules.aero.module:AeroModule"},
     "mooring": {"tendons": "openfloat.modules.mooring.module:TendonMooring",
                 "quasi_static": "openfloat.modules.mooring.quasi_static_adapter:QuasiStaticMooringModule",
                 "lumped_mass": "openfloat.modules.mooring.lumped_mass_adapter:LumpedMassMooringModule"},
     "servo": {"baseline": "openfloat.modules.servo.module:ServoModule",
-              "discon": "openfloat.modules.servo.module:ServoModule"},
+              "discon": "openfloat.modules.servo.module:ServoModule",
+              "simple": "openfloat.modules.servo.module:ServoModule"},
 }
 
 # the order in which modules are evaluated within one input-output solve

@@ -1,4 +1,4 @@
-"""Typed config of the servo module (deck ``servo: {model: baseline | discon, ...}``).
+"""Typed config of the servo module (deck ``servo: {model: baseline | discon | simple, ...}``).
 
 Sections:
 
@@ -9,6 +9,8 @@ Sections:
 * ``discon``: a Bladed-style controller library (default: ROSCO's ``libdiscon`` found inside the
   installed rosco package), its input file (default: ROSCO's NREL-5MW ``DISCON.IN``), the
   communication interval and optional DISCON.IN overrides (written to a patched copy).
+* ``simple``: ServoDyn's built-in torque law of the generator speed (simple variable speed or simple
+  induction generator, :mod:`~openfloat.modules.servo.simple_torque`), pitch held at ``initial_pitch``.
 * ``generator``: gearbox ratio, generator and gearbox efficiency, HSS brake (ServoDyn/ElastoDyn).
 * ``pitch_actuator``: ideal/first/second order, rate and angle limits (deg, deg/s as ServoDyn).
 * ``modes``: operating-mode schedule: parked locked/idling, start-up, normal/emergency shutdown,
@@ -83,6 +85,24 @@ DISCON = {
     "extended_interface": Field("bool", default=True,
                                 description="send platform motions in records 1001-1018 (ROSCO Ext_Interface)"),
     "individual_pitch": Field("bool", default=False, description="record 28: individual pitch demands"),
+}
+
+SIMPLE = {
+    "law": Field("choice", choices=("variable_speed", "induction"), default="variable_speed",
+                 description="ServoDyn torque law: simple variable speed (VSContrl 1) or simple induction "
+                             "generator (VSContrl 0, GenModel 1); pitch held at initial_pitch"),
+    "rated_speed": Field("float", "rpm", minimum=0.0, default=None,
+                         description="variable_speed: rated generator speed, HSS (VS_RtGnSp)"),
+    "rated_torque": Field("float", "N-m", minimum=0.0, default=None,
+                          description="rated generator torque, HSS (VS_RtTq / SIG_RtTq)"),
+    "rgn2_k": Field("float", "N-m/rpm^2", minimum=0.0, default=0.0,
+                    description="variable_speed: region-2 torque constant (VS_Rgn2K)"),
+    "slip_percent": Field("float", "%", minimum=0.0, default=None,
+                          description="rated slip (VS_SlPc / SIG_SlPc)"),
+    "sync_speed": Field("float", "rpm", minimum=0.0, default=None,
+                        description="induction: synchronous (zero-torque) generator speed (SIG_SySp)"),
+    "pullout_ratio": Field("float", "-", minimum=0.0, default=None,
+                           description="induction: pull-out torque / rated torque (SIG_PORt)"),
 }
 
 GENERATOR = {
@@ -168,6 +188,8 @@ SCHEMA = {
     "baseline": Field("section", schema=_baseline_schema(), default={},
                       description="built-in NREL 5-MW baseline controller (model: baseline)"),
     "discon": Field("section", schema=DISCON, default={}, description="DISCON library (model: discon)"),
+    "simple": Field("section", schema=SIMPLE, default={},
+                    description="ServoDyn's built-in torque law of the generator speed, pitch held (model: simple)"),
     "generator": Field("section", schema=GENERATOR, default={}, description="generator and gearbox"),
     "pitch_actuator": Field("section", schema=PITCH_ACTUATOR, default={}, description="blade-pitch actuator"),
     "modes": Field("section", schema=MODES, default={}, description="operating-mode schedule"),
@@ -202,6 +224,30 @@ class ServoConfig:
     actuator: object                           # PitchActuatorParams
     schedule: object                           # OperatingSchedule
     speed_channels: bool
+    simple: object = None                      # SimpleTorqueParams (model: simple)
+
+
+def _simple_params(s: dict, file: str):
+    """servo.simple (deck units: rpm, N-m/rpm^2, %) -> SimpleTorqueParams (SI)."""
+    from openfloat.modules.servo.simple_torque import SimpleTorqueParams
+
+    law = s["law"]
+    need = ("rated_speed", "rated_torque", "slip_percent") if law == "variable_speed" else \
+        ("sync_speed", "rated_torque", "slip_percent", "pullout_ratio")
+    for k in need:
+        if s.get(k) is None:
+            raise DeckError(f"servo model 'simple' with law '{law}' needs {k}", file=file,
+                            key=f"servo.simple.{k}", expected="a number >= 0")
+    rpm = RPM
+    try:
+        return SimpleTorqueParams(
+            law=law, rated_speed=(s["rated_speed"] or 0.0) * rpm, rated_torque=s["rated_torque"],
+            rgn2_k=s["rgn2_k"] / rpm ** 2, slip=s["slip_percent"] / 100.0,
+            sync_speed=(s["sync_speed"] or 0.0) * rpm,
+            pullout_ratio=s["pullout_ratio"] if s["pullout_ratio"] is not None else 1.0)
+    except DeckError as exc:
+        raise DeckError(exc.message, file=file, key=f"servo.simple.{exc.key}", value=exc.value,
+                        expected=exc.expected) from None
 
 
 def _rad(v):
@@ -270,5 +316,6 @@ def build_servo_config(cfg: dict, *, dt: float, file: str = "") -> ServoConfig:
         discon = DisconConfig(lib, infile, float(d["dt"]) if d["dt"] is not None else float(dt),
                               dict(d["overrides"]), d["proc_name"], bool(d["extended_interface"]),
                               bool(d["individual_pitch"]))
+    simple = _simple_params(cfg["simple"], file) if model == "simple" else None
     return ServoConfig(model, nb, ctrl_dt, pitch0, baseline, discon, generator, actuator, schedule,
-                       bool(cfg["speed_channels"]))
+                       bool(cfg["speed_channels"]), simple)

@@ -1,11 +1,12 @@
-"""Servo module: the controller of the coupled turbine (deck ``servo: {model: baseline | discon}``).
+"""Servo module: the controller of the coupled turbine (deck ``servo: {model: baseline | discon | simple}``).
 
 Chain, sampled at the controller's own interval (``controller_dt`` for the built-in controller,
 ``discon.dt`` for a DISCON library) inside :meth:`ServoModule.update_states`:
 
     hub / nacelle motion (predicted by the glue over the step)
       -> rotor speed (omega_hub - omega_nacelle) . x_shaft, generator speed = N x rotor speed
-      -> controller (built-in NREL 5-MW baseline, or a Bladed-style DISCON library such as ROSCO)
+      -> controller (built-in NREL 5-MW baseline, a Bladed-style DISCON library such as ROSCO, or
+         ServoDyn's simple torque law of the generator speed with the pitch held: simple_torque.py)
       -> operating modes (parked, start-up, shutdown, grid loss, pitch fault)
       -> generator (contactor, efficiency, HSS brake)   and   pitch actuator (per blade, exact)
 
@@ -92,6 +93,7 @@ class ServoParams:
     gearbox_ratio: float
     platform_ref: np.ndarray  # undisplaced platform reference point (for the DISCON records 1001-1003)
     baseline: bool
+    simple: np.ndarray | None = None   # simple_torque parameter vector (model: simple)
 
 
 @dataclass
@@ -144,15 +146,17 @@ class ServoModule(Module):
         cfg = build_servo_config(config, dt=context.dt, file=context.deck_file)
         nb = cfg.n_blades
         baseline = cfg.model == "baseline"
-        sample_dt = cfg.controller_dt if baseline else cfg.discon.dt
+        use_discon = cfg.model == "discon"
+        sample_dt = cfg.discon.dt if use_discon else cfg.controller_dt
         if sample_dt > context.dt * (1 + 1e-9) and abs(sample_dt / context.dt - round(sample_dt / context.dt)) > 1e-6:
             raise DeckError("the controller interval must be a multiple of the simulation dt when it is larger",
-                            file=context.deck_file, key="servo.controller_dt" if baseline else "servo.discon.dt",
+                            file=context.deck_file, key="servo.discon.dt" if use_discon else "servo.controller_dt",
                             value=sample_dt, expected=f"k x {context.dt} s")
         ref = np.asarray(context.shared.get("platform_reference_point", np.zeros(3)), float)
         p = ServoParams(cfg, nb, float(sample_dt), cfg.baseline.to_array(), cfg.schedule.to_array(),
                         cfg.actuator.to_array(), cfg.generator.to_array(), cfg.generator.brake_torque,
-                        cfg.generator.efficiency, cfg.generator.gearbox_ratio, ref, baseline)
+                        cfg.generator.efficiency, cfg.generator.gearbox_ratio, ref, baseline,
+                        cfg.simple.to_array() if cfg.simple is not None else None)
         act = np.zeros((nb, 2))
         act[:, 0] = cfg.initial_pitch
         hold = np.zeros(N_HOLD)
@@ -170,7 +174,7 @@ class ServoModule(Module):
         outputs["rotor_locked"][0] = hold[H_LOCKED]
         w = ServoWork(outputs, cs.zeros_meas(), np.zeros(1 + nb), np.zeros(O_PITCH + 2 * nb), np.zeros(N_GEN_OUT),
                       np.zeros(nb), np.zeros(nb))
-        if not baseline:
+        if use_discon:
             w.discon, w.tmpdir = self._open_discon(cfg, nb, context)
         inputs = {"hub": None, "nacelle": None, "platform": None, "wind_hub": np.zeros(3)}
         return ModuleInit(p, States(xd=xd), inputs, outputs, w)
@@ -249,7 +253,13 @@ class ServoModule(Module):
                                p.pg, w.gen_out, w.meas_pitch, s.cmd, s.frozen)
             hold[H_TQ_DEM] = w.ctrl_out[0]
         else:
-            trq_dem, brake_req = self._discon_sample(tau, rotor_speed, hub_wind, u, p, s, w)
+            if p.simple is not None:    # ServoDyn simple torque law, pitch held at the initial pitch
+                from openfloat.modules.servo.simple_torque import simple_torque
+
+                trq_dem, brake_req = simple_torque(p.gearbox_ratio * rotor_speed, p.simple), False
+                w.ext_pitch[:] = p.config.initial_pitch
+            else:
+                trq_dem, brake_req = self._discon_sample(tau, rotor_speed, hub_wind, u, p, s, w)
             hold[H_TQ_DEM] = trq_dem
             w.meas_pitch[:] = s.act[:, 0]
             cs.modes_after_external(tau, p.gearbox_ratio * rotor_speed, w.meas_pitch, trq_dem, w.ext_pitch,
