@@ -10,6 +10,7 @@ Models
     bts            a TurbSim full-field .bts file
     iec_event      IEC 61400-1 deterministic events EOG, EDC, ECD, EWS
     npd            NPD (Frøya) hub-height gust time series (uniform over the rotor)
+    uniform_file   an InflowWind uniform wind file (WindType 2), parameters interpolated in time
 """
 
 from __future__ import annotations
@@ -122,4 +123,19 @@ NPD = {
                        description="random Fourier amplitudes (Gaussian) or deterministic with random phases"),
 }
 
-SCHEMAS = {"steady": STEADY, "turbulent_box": TURBULENT_BOX, "bts": BTS, "iec_event": IEC_EVENT, "npd": NPD}
+UNIFORM_FILE = {
+    **COMMON,
+    "file": Field("path", description="InflowWind uniform wind file (WindType 2: time, speed, direction, vertical "
+                                      "speed, horizontal/power-law/vertical-linear shear, gust[, upflow])"),
+    "reference_height": Field("float", "m", minimum=0.0, exclusive_minimum=True,
+                              description="height z_ref of the file's speed and power law (RefHt_Uni)"),
+    "reference_length": Field("float", "m", minimum=0.0, exclusive_minimum=True,
+                              description="length L_ref of the linear shears (RefLength)"),
+    "direction_deg": Field("float", "deg", default=0.0,
+                           description="added to the file's direction column (InflowWind PropagationDir)"),
+    "upflow_deg": Field("float", "deg", default=0.0,
+                        description="added to the file's upflow column (InflowWind VFlowAng)"),
+}
+
+SCHEMAS = {"steady": STEADY, "turbulent_box": TURBULENT_BOX, "bts": BTS, "iec_event": IEC_EVENT, "npd": NPD,
+           "uniform_file": UNIFORM_FILE}

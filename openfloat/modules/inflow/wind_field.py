@@ -14,7 +14,7 @@ GridWindField   full-field turbulence box (TurbSim-like): velocity on a regular 
 SteadyWindField power-law or log-law sheared steady wind with direction and upflow angle.
 UniformWindField  time series of hub-height parameters, InflowWind "uniform wind" semantics:
                     V_h = V(t) [(z/z_ref)^a(t) + (H(t) (y cos d + x sin d) + G(t) (z - z_ref)) / L_ref] + V_g(t)
-                    (u, v, w) = V_h (cos d cos phi, -sin d cos phi, sin phi)
+                    (u, v, w) = V_h (cos d cos phi, -sin d cos phi, sin phi) + (0, 0, V_z(t))
                 with direction d (wind from, positive counter-clockwise seen from above) and upflow phi.
 """
 
@@ -159,7 +159,7 @@ def gather_points(a, b, c, out):
 
 
 @numba.njit(cache=True)
-def uniform_velocity(time, speed, direction, vshr, hlinshr, vlinshr, gust, upflow, z_ref, l_ref,
+def uniform_velocity(time, speed, direction, vshr, hlinshr, vlinshr, gust, upflow, vz, z_ref, l_ref,
                      t, pts, out):
     """InflowWind uniform-wind formula at time t (parameters linearly interpolated, held at ends)."""
     n = time.size
@@ -178,6 +178,7 @@ def uniform_velocity(time, speed, direction, vshr, hlinshr, vlinshr, gust, upflo
     g = (1 - w) * vlinshr[j] + w * vlinshr[j1]
     vg = (1 - w) * gust[j] + w * gust[j1]
     ph = (1 - w) * upflow[j] + w * upflow[j1]
+    wz = (1 - w) * vz[j] + w * vz[j1]
     cd, sd = np.cos(d), np.sin(d)
     cp, sp = np.cos(ph), np.sin(ph)
     for i in range(pts.shape[0]):
@@ -187,7 +188,7 @@ def uniform_velocity(time, speed, direction, vshr, hlinshr, vlinshr, gust, upflo
         vh = v * (prof + (h * (y * cd + x * sd) + g * (z - z_ref)) / l_ref) + vg
         out[i, 0] = vh * cd * cp
         out[i, 1] = -vh * sd * cp
-        out[i, 2] = vh * sp
+        out[i, 2] = vh * sp + wz
 
 
 # --------------------------------------------------------------------------------------------------
@@ -348,7 +349,8 @@ class UniformWindField:
     """Hub-height time series with InflowWind uniform-wind semantics (see module docstring).
 
     time [s]; speed [m/s]; direction [rad]; vshr power-law exponent [-]; hlinshr, vlinshr linear
-    shears [-] over ref_length; gust [m/s]; upflow [rad]; ref_height z_ref [m]; ref_length [m].
+    shears [-] over ref_length; gust [m/s]; upflow [rad]; ref_height z_ref [m]; ref_length [m];
+    vz vertical wind speed [m/s] added to w (InflowWind's VZ column).
     """
 
     time: np.ndarray
@@ -361,6 +363,7 @@ class UniformWindField:
     vlinshr: np.ndarray | None = None
     gust: np.ndarray | None = None
     upflow: np.ndarray | None = None
+    vz: np.ndarray | None = None
 
     def __post_init__(self):
         self.time = np.ascontiguousarray(self.time, dtype=float)
@@ -368,7 +371,7 @@ class UniformWindField:
         if n < 1 or (n > 1 and np.any(np.diff(self.time) <= 0)):
             raise DeckError("uniform wind time must be strictly increasing", key="time",
                             value=self.time[:5].tolist())
-        for name in ("speed", "direction", "vshr", "hlinshr", "vlinshr", "gust", "upflow"):
+        for name in ("speed", "direction", "vshr", "hlinshr", "vlinshr", "gust", "upflow", "vz"):
             val = getattr(self, name)
             arr = np.zeros(n) if val is None else np.ascontiguousarray(np.broadcast_to(val, (n,)), dtype=float)
             if not np.all(np.isfinite(arr)):
@@ -383,6 +386,6 @@ class UniformWindField:
         if out is None:
             out = np.empty((p.shape[0], 3))
         uniform_velocity(self.time, self.speed, self.direction, self.vshr, self.hlinshr, self.vlinshr,
-                         self.gust, self.upflow, float(self.ref_height), float(self.ref_length),
+                         self.gust, self.upflow, self.vz, float(self.ref_height), float(self.ref_length),
                          float(t), p, out)
         return out
