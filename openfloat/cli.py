@@ -83,12 +83,20 @@ def cmd_decay(args) -> int:
     res = free_decay(args.deck, args.dof, args.offset, t_max=args.tmax)
     if args.json:
         print(json.dumps({k: res[k] for k in ("dof", "offset", "period_s", "damping_ratio", "equilibrium")}
-                         | {"frequency_hz": res["frequency_hz"], "period_fft_s": res["period_fft_s"]}))
+                         | {"frequency_hz": res["frequency_hz"], "period_fft_s": res["period_fft_s"]}
+                         | {k: res[k] for k in ("method", "fit_quality", "single_mode", "components", "warnings")},
+                         default=float))
     else:
         unit = "deg" if args.dof in ("roll", "pitch", "yaw") else "m"
         print(f"{args.dof} decay from {args.offset} {unit}: period {res['period_s']:.4f} s "
               f"({res['frequency_hz']:.5f} Hz; FFT {res['period_fft_s']:.4f} s), "
               f"damping ratio {res['damping_ratio']:.4%}, equilibrium {res['equilibrium']:.5g} {unit}")
+        print(f"method {res['method']}, fit quality R^2 = {res['fit_quality']:.4f}")
+        for c in res["components"]:
+            print(f"  mode {c['frequency_hz']:.5f} Hz (period {c['period_s']:.4f} s): damping ratio "
+                  f"{c['damping_ratio']:.4%}, amplitude {c['amplitude']:.4g} {unit}")
+    for w in res["warnings"]:
+        print(f"warning: {w}", file=sys.stderr)
     return 0
 
 
@@ -99,14 +107,19 @@ def cmd_validate(args) -> int:
     if args.json:
         print(json.dumps(rows, indent=1))
     else:
-        head = f"{'case':<16} {'quantity':<28} {'reference':>11} {'computed':>11} {'error %':>8} {'tol %':>6}  pass"
+        head = (f"{'case':<16} {'quantity':<28} {'reference':>11} {'computed':>11} {'error %':>8} {'tol %':>6}  pass"
+                f"    {'zeta %':>7} {'R^2':>6}  decay method")
         print(head)
         print("-" * len(head))
         for r in rows:
             tol = f"{100 * r['tolerance']:.1f}" if r["tolerance"] is not None else "-"
             ok = {True: "yes", False: "NO", None: "report"}[r["passed"]]
+            extra = ""
+            if "method" in r:
+                extra = f"  {100 * r['damping_ratio']:>7.3f} {r['fit_quality']:>6.4f}  {r['method']}"
+                extra += "".join(f"\n{'':<16} warning: {w}" for w in r["warnings"])
             print(f"{r['case']:<16} {r['quantity']:<28} {r['reference']:>11.5g} {r['computed']:>11.5g} "
-                  f"{100 * r['rel_error']:>8.2f} {tol:>6}  {ok}")
+                  f"{100 * r['rel_error']:>8.2f} {tol:>6}  {ok:<6}{extra}")
     return 1 if any(r["passed"] is False for r in rows) else 0
 
 

@@ -79,7 +79,9 @@ def run_case(deck: dict, deck_dir: str, outdir: str) -> dict:
 
 def free_decay(deck: str | Path, dof: str, offset: float, *, t_max: float | None = None,
                overrides: dict | None = None) -> dict:
-    """Release the system from an initial offset (m or deg) in still water; analyse the decay."""
+    """Release the system from an initial offset (m or deg) in still water; analyse the decay
+    (openfloat.analysis.free_decay: period, damping ratio, equilibrium, the method used, the fit
+    quality R^2, the fitted modes of a multi-mode record and warnings)."""
     if dof not in DOF_CHANNEL:
         raise ValueError(f"dof must be one of {', '.join(DOF_CHANNEL)}")
     over = {"structure": {"initial": {dof: float(offset)}}}
@@ -94,4 +96,6 @@ def free_decay(deck: str | Path, dof: str, offset: float, *, t_max: float | None
     res = decay_analysis(result.time, x)
     return {"dof": dof, "offset": float(offset), "period_s": res.period_s, "period_fft_s": res.period_fft_s,
             "frequency_hz": res.frequency_hz, "damping_ratio": res.damping_ratio,
-            "equilibrium": res.equilibrium, "cycles": res.n_cycles}
+            "equilibrium": res.equilibrium, "cycles": res.n_cycles, "method": res.method,
+            "fit_quality": res.fit_quality, "single_mode": res.single_mode, "components": list(res.components),
+            "warnings": list(res.warnings), "damping_ratio_peaks": res.damping_ratio_peaks}

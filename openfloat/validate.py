@@ -82,7 +82,9 @@ def run_validation(names: list[str] | None = None, *, cases_dir: str | Path | No
             tol = chk.get("tolerance")
             rows.append({"case": name, "quantity": chk["quantity"], "reference": ref, "computed": computed,
                          "rel_error": rel, "tolerance": tol, "compare": compare,
-                         "passed": None if tol is None else bool(abs(rel) <= tol)})
+                         "passed": None if tol is None else bool(abs(rel) <= tol),
+                         "damping_ratio": res["damping_ratio"], "method": res["method"],
+                         "fit_quality": res["fit_quality"], "warnings": res["warnings"]})
     return rows
 
 
