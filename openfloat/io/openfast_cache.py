@@ -26,6 +26,7 @@ _READERS = {
     "HydroDyn": ("read_HydroDyn", "HydroDyn"),
     "MAP": ("read_MAP", "MAP"),
     "MoorDyn": ("read_MoorDyn", "MoorDyn"),
+    "SeaState": ("read_SeaState", "SeaState"),
 }
 
 
