@@ -66,8 +66,12 @@ class RunResult:
     wall_time_s: float
     out_file: str | None = None
     diverged: SimulationDiverged | None = None
+    aliases: dict = field(default_factory=dict)   # openfloat channel name -> written name (outputs.names)
 
     def channel(self, name: str) -> np.ndarray:
+        """A column by its written name or by its openfloat channel name."""
+        if name not in self.names and name in self.aliases:
+            name = self.aliases[name]
         return self.data[:, self.names.index(name)]
 
     def to_dataframe(self):
@@ -238,21 +242,38 @@ class Simulation:
             k += len(specs)
             names += [c.name for c in specs]
             units += [c.unit for c in specs]
-        wanted = self.deck.data["outputs"]["channels"]
+        outputs = self.deck.data["outputs"]
+        wanted = outputs["channels"]
+        self.unavailable: list[str] = []
         if wanted is not None:
-            missing = [c for c in wanted if c not in names]
-            if missing:
+            exact = {n: i for i, n in reversed(list(enumerate(names)))}
+            lower = {n.lower(): i for i, n in reversed(list(enumerate(names)))}
+            asked = [c for c in wanted if c != "Time"]
+            found = [exact.get(c, lower.get(c.lower())) for c in asked]     # OpenFAST: case-insensitive
+            missing = [c for c, i in zip(asked, found) if i is None]
+            if missing and outputs.get("unavailable", "error") == "error":
                 from openfloat.core.errors import did_you_mean
 
                 raise DeckError(f"unknown output channel '{missing[0]}'{did_you_mean(missing[0], names)}",
                                 file=str(self.deck.file), key="outputs.channels",
                                 line=self.deck.lines.get("outputs.channels"), value=missing[0],
                                 expected="a channel the modules provide")
-            self._select = np.array([0] + [names.index(c) for c in wanted if c != "Time"])
+            self.unavailable = missing
+            self._select = np.array([0] + [i for i in found if i is not None], dtype=int)
         else:
             self._select = np.arange(len(names))
         self._all_names, self._all_units = names, units
-        self.names = [names[i] for i in self._select]
+        # written names (outputs.names: channel -> name in the .out, summary.json, DataFrame)
+        rename = {k.lower(): v for k, v in (outputs.get("names") or {}).items()}
+        self.channel_names = [names[i] for i in self._select]
+        self.names = [rename.get(n.lower(), n) for n in self.channel_names]
+        for j, w in enumerate(self.names):
+            if w != self.channel_names[j] and w.lower() in (n.lower() for n in self.channel_names):
+                ch = self.channel_names[j]
+                raise DeckError(f"outputs.names writes '{ch}' as '{w}', the name of another channel written",
+                                file=str(self.deck.file), key=f"outputs.names.{ch}",
+                                line=self.deck.lines.get("outputs.names"), value=w,
+                                expected="a name no other channel has")
         self.units = [units[i] for i in self._select]
         self._row = np.zeros(len(names))
 
@@ -373,10 +394,17 @@ class Simulation:
             data[0] = self._record(t)
             row = 1
             self.integrator.start(self.rhs, t, y, ydot)
+        if self.unavailable:
+            import warnings
+
+            warnings.warn(f"{len(self.unavailable)} requested output channel(s) no module provides, not written: "
+                          + ", ".join(self.unavailable), stacklevel=2)
+        t_start = self.deck.data["outputs"].get("t_start", 0.0) - 1e-6 * dt   # OpenFAST: rows with t >= TStart
         writer = OutWriter(out_file, self.names, self.units, description) if out_file else None
         if writer:
             for r in range(row):
-                writer.append(data[r])
+                if data[r, 0] >= t_start:
+                    writer.append(data[r])
         ck_steps = max(1, int(round(checkpoint_every / dt))) if checkpoint_every else 0
         if ck_steps and not checkpoint_file:
             checkpoint_file = str(Path(out_file).with_suffix(".chkp")) if out_file else "openfloat.chkp"
@@ -396,7 +424,7 @@ class Simulation:
                     ydot = self._resolve_committed(t, y, changed, before)
                 if n % every == 0:
                     data[row] = self._record(t)
-                    if writer:
+                    if writer and t >= t_start:
                         writer.append(data[row])
                     row += 1
                 if ck_steps and n % ck_steps == 0 and n < n_steps:
@@ -419,7 +447,8 @@ class Simulation:
         for slot in self.slots:
             slot.module.end(slot.p, slot.x, slot.w)
         return RunResult(data[:, 0], data, self.names, self.units, summary, wall,
-                         str(out_file) if out_file else None, diverged)
+                         str(out_file) if out_file else None, diverged,
+                         aliases=dict(zip(self.channel_names, self.names)))
 
     def _advance_discrete(self, t: float, dt: float) -> None:
         """Advance modules with their own (sub-stepped, discrete) states over [t, t+dt].
@@ -520,6 +549,10 @@ class Simulation:
                    "integrator": self.integrator.name, "rhs_evaluations": self.n_eval,
                    "rhs_partial_evaluations": self.n_partial,
                    "completed": diverged is None, "channels": channels}
+        if self.unavailable:
+            summary["unavailable_channels"] = list(self.unavailable)
+        if self.deck.data["outputs"].get("t_start", 0.0) > 0:
+            summary["out_file_t_start_s"] = self.deck.data["outputs"]["t_start"]
         if hasattr(self.integrator, "stats"):
             summary["integrator_stats"] = self.integrator.stats()
         if diverged is not None:

@@ -62,6 +62,15 @@ OUTPUTS = {
                       description="channels to write (default: all the modules provide)"),
     "figures": Field("bool", default=False,
                      description="with an output folder, also write <name>_report.png (openfloat/viz/run_report.py)"),
+    "names": Field("any", default={},
+                   description="channel name -> name written in the .out, summary.json and DataFrame where it differs "
+                               "(e.g. RtAeroCp: RtFldCp, OpenFAST v5's name)"),
+    "unavailable": Field("choice", choices=("error", "warn"), default="error",
+                         description="requested channels no module provides: error, or warn (listed once at run start, "
+                                     "stored in summary.json, skipped); names match case-insensitively"),
+    "t_start": Field("float", "s", minimum=0.0, default=0.0,
+                     description="time of the first row written to the .out (OpenFAST TStart); "
+                                 "earlier rows are not written"),
 }
 
 TOP = {
@@ -144,9 +153,25 @@ def validate_deck(raw: dict, path: Path, lines: dict | None = None) -> Deck:
     if sim["t_max"] < sim["dt"]:
         raise where.error("simulation.t_max", "t_max is shorter than one time step", sim["t_max"],
                           f">= dt = {sim['dt']} s")
+    _check_output_names(data["outputs"], where)
     if "structure" not in data:
         raise where.error("structure", "missing the structure section", expected="a structure module section")
     return Deck(path, data, lines, raw)
+
+
+def _check_output_names(outputs: dict, where: Where) -> None:
+    """outputs.names must map channel names to non-empty, distinct names without blanks."""
+    names = outputs["names"]
+    if not isinstance(names, dict):
+        raise where.error("outputs.names", "not a mapping", names, "a mapping channel: name written in the .out")
+    written = {}
+    for k, v in names.items():
+        if not isinstance(k, str) or not isinstance(v, str) or not v or any(c.isspace() for c in v):
+            raise where.error(f"outputs.names.{k}", "not a channel name", v, "a non-empty name without blanks")
+        if v.lower() in written:
+            raise where.error(f"outputs.names.{k}", f"'{v}' is also the name of '{written[v.lower()]}'", v,
+                              "distinct written names")
+        written[v.lower()] = k
 
 
 def merge(base: dict, over: dict) -> dict:
