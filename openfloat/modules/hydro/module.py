@@ -4,7 +4,7 @@ Loads at the displaced platform reference point, inertial frame (HydroDyn PotMod
 members; see platform_loads.py for the equation):
 
     F = F_B0 - C_hst q - int_0^Tc K(tau) v(t - tau) dtau - A_inf a + F_add
-        + F_exc(t; x, y) + F_drift + F_Morison
+        + F_exc(t; x, y) + F_drift + F_2(t) + F_Morison
     F_add = AddF0 - AddCLin q - AddBLin v - AddBQuad |v| v
 
 Potential-flow coefficients come from WAMIT files (``hydro.wamit``) or, when only a hull geometry
@@ -15,6 +15,11 @@ wave components by sea_state.py; its headings must lie inside the excitation tab
 
 Acceleration-proportional loads (A_inf and the strips' added mass) are not in the force: they are the
 load port's acceleration Jacobian and go into the structural mass matrix (implicit added mass).
+
+Second-order loads (``hydro.second_order``, second_order_setup.py): mean drift or Newman drift as
+F_drift (older ``hydro.drift`` keys map to it); full difference/sum-frequency QTFs as F_2(t), a series
+precomputed at init for the undisplaced body (second_order.py) and interpolated per evaluation; the
+ramp scales F_drift and F_2 by its square.
 
 Radiation memory: the history part of the convolution at step t_{n+1} uses only committed
 velocities; it is computed when step n is committed and interpolated linearly within the step, and
@@ -40,6 +45,7 @@ from openfloat.modules.hydro.hydrostatics import HydrostaticProperties, buoyancy
 from openfloat.modules.hydro.platform_loads import hydro_step
 from openfloat.modules.hydro.radiation import RadiationMemory
 from openfloat.modules.hydro.sea_state import SeaState, build_sea_state, elevation_at
+from openfloat.modules.hydro.second_order import second_order_add
 from openfloat.modules.hydro.wave_series import WaveSeries, series_interp_row
 
 HYDRO_CHANNELS = tuple(ChannelSpec(n, u, d) for n, u, d in (
@@ -78,6 +84,7 @@ class HydroParams:
     exc_T: tuple = None     # (c_re.T, c_im.T) contiguous (n, n_c): layout of the per-evaluation sum
     drift_T: tuple = None   # (P.T, Q.T) contiguous
     potential: object = None  # WamitData (files or Capytaine) or None: A(w), B(w) for linear analyses only
+    second_order: object = None   # SecondOrderLoads (full-QTF series, second_order.py) or None
 
 
 @dataclass
@@ -127,7 +134,10 @@ class HydroModule(Module):
         sea = build_sea_state(env.get("sea_state"), depth=depth, g=g, t_max=context.t_max,
                               where={"file": file, "lines": lines})
         info: dict = {}
-        wamit, hull_volume, hull_cob, kochin = self._potential_flow_data(config, context, rest, info, err)
+        from openfloat.modules.hydro.second_order_setup import resolve_second_order
+
+        plan = resolve_second_order(config)
+        wamit, hull_volume, hull_cob, kochin = self._potential_flow_data(config, context, rest, info, err, plan)
         needs_wamit = (config["hydrostatics"] == "wamit" or config["added_mass"] == "wamit_infinite"
                        or config["radiation"]["method"] != "none"
                        or (config["excitation"] == "potential_flow" and sea.waves.n > 0))
@@ -205,12 +215,23 @@ class HydroModule(Module):
                 info["excitation_note"] = (f"wave components above {wamit.omega_exc.max():.3g} rad/s (the excitation "
                                            "table's end) carry no excitation")
         drift = (False, _EMPTY1, _EMPTY1, _EMPTY1, _EMPTY1, _EMPTY1, _EMPTY2, _EMPTY2)
-        dm = config["drift"]["method"]
+        dm = plan.drift_method
         if dm != "none" and w.n > 0:
-            if kochin is not None:
+            if plan.drift_file is not None:
+                from openfloat.core.errors import DataFileError
+                from openfloat.io.wamit import read_wamit_drift
+
+                try:
+                    d_omega, d_heads, d_tab = read_wamit_drift(plan.drift_file, rho=rho, g=g,
+                                                               ulen=config["wamit_ulen"])
+                except DataFileError as exc_:
+                    raise err("hydro.second_order.difference_file", f"cannot use the mean-drift file: {exc_}",
+                              plan.drift_file, "a WAMIT .7/.8/.9/.10d/.11d/.12d file") from None
+                d_tab = d_tab[:, :, :6]
+            elif kochin is not None:
                 d_omega, d_heads, d_tab = self._capytaine_drift(config, wamit, kochin, C, add, rest, rho, g, info, err)
             elif wamit is None or wamit.drift is None:
-                raise err("hydro.drift.method", "drift needs WAMIT mean-drift coefficients next to the WAMIT root "
+                raise err(plan.key, "drift needs WAMIT mean-drift coefficients next to the WAMIT root "
                           "or a Capytaine hull (hydro.hull)", dm, f"a {config['drift']['file_ext']} file")
             else:
                 d_omega, d_heads, d_tab = wamit.omega_drift, wamit.headings_drift, wamit.drift[:, :, :6]
@@ -227,6 +248,13 @@ class HydroModule(Module):
                                                  heading=w.heading, wavenumber=w.k,
                                                  method="geometric" if dm == "newman_geometric" else "arithmetic")
                 drift = (True, nd.omega, nd.kx, nd.ky, nd.amp, nd.phase, nd.P, nd.Q)
+        from openfloat.modules.hydro.second_order_setup import build_full_qtf_loads
+
+        so_loads, so_info = build_full_qtf_loads(config, plan, w, rest_xy=rest[:2], dt=context.dt,
+                                                 t_max=context.t_max, rho=rho, g=g, err=err)
+        if plan.difference != "none" or plan.sum != "none":
+            info["second_order"] = dict(so_info, difference=plan.difference, sum=plan.sum,
+                                        newman_form=plan.newman_form if plan.difference == "newman" else None)
         # ---- Morison members
         mor = None
         if config["members"]:
@@ -263,7 +291,7 @@ class HydroModule(Module):
                         exc_series=bool(ser_exc),
                         exc_T=(np.ascontiguousarray(exc[4].T), np.ascontiguousarray(exc[5].T)),
                         drift_T=(np.ascontiguousarray(drift[6].T), np.ascontiguousarray(drift[7].T)),
-                        potential=wamit)
+                        potential=wamit, second_order=so_loads)
         loads = LoadMesh.zeros(1, with_jacobian=True)
         loads.acc_jacobian[:] = -A_inf
         ne = mor.n_elements if mor is not None else 0
@@ -276,17 +304,19 @@ class HydroModule(Module):
         self._dt = context.dt
         return ModuleInit(p, States(xd=xd), {"platform": None}, {"platform_loads": loads}, wk)
 
-    def _potential_flow_data(self, config, context, rest, info, err):
+    def _potential_flow_data(self, config, context, rest, info, err, plan=None):
         """(WamitData | None, hull volume | None, hull cob | None) from WAMIT files or Capytaine."""
         rho, g = context.water_density, context.gravity
         if config["wamit"] is not None:
             from openfloat.core.errors import DataFileError
             from openfloat.io.wamit import read_wamit
 
-            dm = config["drift"]["method"]
+            if plan is None:
+                from openfloat.modules.hydro.second_order_setup import resolve_second_order
+
+                plan = resolve_second_order(config)
             try:
-                wamit = read_wamit(config["wamit"], rho=rho, g=g, ulen=config["wamit_ulen"],
-                                   drift_ext=config["drift"]["file_ext"] if dm != "none" else None)
+                wamit = read_wamit(config["wamit"], rho=rho, g=g, ulen=config["wamit_ulen"], drift_ext=plan.drift_ext)
             except DataFileError as exc:
                 raise err("hydro.wamit", f"cannot use the WAMIT data: {exc}", config["wamit"],
                           "the root name of readable WAMIT .1/.3/.hst files") from None
@@ -372,6 +402,9 @@ class HydroModule(Module):
                        mor.geo_el, mor.geo_end, mor.geo_mem, w.st_el_kin, w.st_end_kin, mor.st_el, mor.st_end,
                        mor.out_loads, mor.added_mass, mor.el_force, w.q, w.v, w.tmp6, w.f, loads.acc_jacobian,
                        ser_mor, ser.dt, ser.wrap, ser.order, ser.el, ser.end, p.exc_series, ser.exc, w.cs)
+        so = p.second_order
+        if so is not None:
+            second_order_add(t, so.dt, so.wrap, so.series, r * r, w.f)
         loads.position[0] = mm.position[0]
         loads.force[0] = w.f[:3]
         loads.moment[0] = w.f[3:]
