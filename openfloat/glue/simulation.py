@@ -258,7 +258,8 @@ class Simulation:
                                 file=str(self.deck.file), key="outputs.channels",
                                 line=self.deck.lines.get("outputs.channels"), value=missing[0],
                                 expected="a channel the modules provide")
-            self.unavailable = missing
+            renamed = {k.lower(): v for k, v in (outputs.get("names") or {}).items()}
+            self.unavailable = [c if c.lower() not in renamed else f"{renamed[c.lower()]} ({c})" for c in missing]
             self._select = np.array([0] + [i for i in found if i is not None], dtype=int)
         else:
             self._select = np.arange(len(names))

@@ -31,7 +31,11 @@ _ED = {
     "HSShftV": "GenSpeed",
     "LSSTipPxa": "Azimuth", "LSSTipPxs": "Azimuth", "LSSTipP": "Azimuth",
     "YawPzn": "NacYaw", "YawPzp": "NacYaw", "NacYawP": "NacYaw", "YawPos": "NacYaw",
+    # ElastoDyn's RotTorq is the low-speed-shaft torque (openfloat's LSShftTq); openfloat's RotTorq is
+    # the aerodynamic torque (AeroDyn RtFldMxh), so ElastoDyn's name maps to LSShftTq
+    "RotTorq": "LSShftTq",
     "LSShftMxa": "LSShftTq", "LSShftMxs": "LSShftTq", "LSSGagMxa": "LSShftTq", "LSSGagMxs": "LSShftTq",
+    # no structural shaft thrust channel: ElastoDyn's RotThrust and synonyms -> the aerodynamic RotThrust
     "LSShftFxa": "RotThrust", "LSShftFxs": "RotThrust", "LSSGagFxa": "RotThrust", "LSSGagFxs": "RotThrust",
     "LSShftPwr": "RotPwr",
     # tower-top deflection in the tower-base frame

@@ -207,6 +207,7 @@ def test_alias_lookup_is_case_insensitive():
     assert openfloat_name("AeroDyn", "RtFldCp") == "RtAeroCp"
     assert openfloat_name("AeroDyn", "RtAeroCp") == "RtAeroCp"
     assert openfloat_name("HydroDyn", "Wave1Elev") == "Wave1Elev"
+    assert openfloat_name("ElastoDyn", "RotTorq") == "LSShftTq"     # ElastoDyn's is the shaft torque
 
 
 # ---- mapping --------------------------------------------------------------------------------
@@ -361,3 +362,41 @@ def test_written_name_of_another_channel_is_an_error(tmp_path):
     with pytest.raises(DeckError, match="outputs.names"):
         run(_osc(tmp_path, "clash"), overrides={"outputs": {"channels": ["PtfmHeave", "PtfmSurge"],
                                                             "names": {"PtfmHeave": "PtfmSurge"}}})
+
+
+def test_imported_outlist_run_matches_openfast_header(tmp_path):
+    """NREL-5MW.fst's OutLists mapped and run (0.2 s of examples/nrel5mw_land.yaml): the .out that
+    openfast_io reads back has OpenFAST v5's channel names and units of the same deck, in its order."""
+    pytest.importorskip("openfast_io")
+    import json
+
+    from openfast_io.FAST_output_reader import FASTOutputFile
+
+    from openfloat.simulation import run
+
+    ref = _ref("openfast_outputs/rosco_nrel5mw_land.out").read_text().splitlines()
+    ref_names, ref_units = ref[6].split(), [u.strip("()") for u in ref[7].split()]
+    fst = DECKS["nrel5mw"]()
+    ctx = _ctx(fst)
+    imported: dict = {}
+    map_outputs(ctx, _outlists(fst), imported)
+    example = Path(__file__).resolve().parents[3] / "examples" / "nrel5mw_land.yaml"
+    with pytest.warns(UserWarning, match="no module provides") as rec:
+        res = run(example, outdir=tmp_path, t_max=0.2, overrides={"outputs": imported["outputs"]})
+    listed = [w for w in rec if "no module provides" in str(w.message)]
+    assert len(listed) == 1
+    of = FASTOutputFile(str(tmp_path / "nrel5mw_land.out"))
+    names, units = list(of.info["attribute_names"]), list(of.info["attribute_units"])
+    assert names == res.names and "RtFldCp" in names and "RtAeroCp" not in names
+    missing = set(res.summary["unavailable_channels"])
+    assert "YawBrMyp" in missing and not missing & set(names)
+    expected = [n for n in ref_names if n not in missing]
+    assert len(expected) >= len(ref_names) - 2
+    pos = [names.index(n) for n in expected]
+    assert pos == sorted(pos)
+    for n in expected:
+        assert units[names.index(n)] == ref_units[ref_names.index(n)], n
+    np.testing.assert_allclose(of.data, res.data, rtol=1e-6, atol=1e-9)
+    np.testing.assert_array_equal(res.channel("LSShftTq"), res.channel("RotTorq"))  # ElastoDyn's RotTorq
+    summary = json.loads((tmp_path / "summary.json").read_text())
+    assert "RtFldCp" in summary["channels"] and summary["unavailable_channels"] == res.summary["unavailable_channels"]
