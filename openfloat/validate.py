@@ -172,7 +172,9 @@ def static_restoring_rows(name: str, case: Path, chk: dict) -> list[dict]:
 
 def modes_row(name: str, case: Path, spec: dict, chk: dict, section: dict, pub_file: Path, cache: dict) -> dict:
     """Check kind ``modes``: natural frequency [Hz] of the mode labelled ``mode`` from the deck's
-    eigen-analysis (openfloat.analysis.modes) vs the published reference key."""
+    eigen-analysis (openfloat.analysis.modes) vs the published reference key. ``added_mass``:
+    ``infinite`` (default: the state-space modes with A_inf, as the published FAST linearisations)
+    or ``frequency`` (A(w_n), B(w_n) at each mode's frequency)."""
     from openfloat.analysis.modes import find_mode, modes
 
     where = str(case / "checks.yaml")
@@ -180,9 +182,13 @@ def modes_row(name: str, case: Path, spec: dict, chk: dict, section: dict, pub_f
         raise DeckError("a modes check needs the mode label", file=where, key="checks.mode",
                         expected="e.g. 'tower FA1' (a label of openfloat modes)")
     deck = case / chk.get("deck", spec["deck"])
-    key = str(deck.resolve())
+    added_mass = chk.get("added_mass", "infinite")
+    if added_mass not in ("infinite", "frequency"):
+        raise DeckError("unknown added-mass option of a modes check", file=where, key="checks.added_mass",
+                        value=added_mass, expected="infinite (A_inf state space, default) | frequency (A(w_n))")
+    key = (str(deck.resolve()), added_mass)
     if key not in cache:
-        cache[key] = modes(deck)
+        cache[key] = modes(deck, added_mass=added_mass)
     computed = float(find_mode(cache[key], chk["mode"], nth=int(chk.get("nth", 0)))["frequency_hz"])
     ref = _lookup(section, chk["reference"], pub_file)
     compare = chk.get("compare", "frequency_hz")
