@@ -73,6 +73,11 @@ def _num(mf: ModuleFile, key: str) -> float | None:
     return float(v)
 
 
+def _percent(v: float) -> float:
+    """% -> fraction, without binary noise in the written YAML (94.4 -> 0.944)."""
+    return float(f"{v / 100.0:.12g}")
+
+
 def _flag(mf: ModuleFile, key: str, default: bool) -> bool:
     return mf.get(key, bool) if mf.has(key) else default
 
@@ -174,7 +179,7 @@ def map_servodyn(ctx: FstContext, sd: ModuleFile, deck: dict) -> None:
         raise sd.unsupported("VSContrl", vs, "0 (generator model), 1 (simple variable speed) or 5 (Bladed DLL)")
 
     if sd.has("GenEff"):
-        rec.put(deck, "servo.generator.efficiency", sd.get("GenEff") / 100.0, sd.src("GenEff"))
+        rec.put(deck, "servo.generator.efficiency", _percent(sd.get("GenEff")), sd.src("GenEff"))
     _map_generator_switching(ctx, sd, deck)
     _map_brake(ctx, sd, deck, dll=pc == 5)
     _map_pitch_manoeuvre(ctx, sd, deck)
@@ -191,7 +196,7 @@ def _map_from_elastodyn(ctx: FstContext, sd: ModuleFile, deck: dict) -> None:
     if ed.has("GBRatio"):
         rec.put(deck, "servo.generator.gearbox_ratio", ed.get("GBRatio"), ed.src("GBRatio"))
     if ed.has("GBoxEff"):
-        rec.put(deck, "servo.generator.gearbox_efficiency", ed.get("GBoxEff") / 100.0, ed.src("GBoxEff"))
+        rec.put(deck, "servo.generator.gearbox_efficiency", _percent(ed.get("GBoxEff")), ed.src("GBoxEff"))
     nb = ed.get("NumBl", int) if ed.has("NumBl") else 3
     if ed.has("NumBl"):
         rec.put(deck, "servo.n_blades", nb, ed.src("NumBl"))
@@ -292,6 +297,8 @@ def _map_dll(ctx: FstContext, sd: ModuleFile, deck: dict) -> None:
         if eff is not None and eff > ctx.dt * (1 + 1e-9):
             raise sd.unsupported("DLL_Ramp", True, "False (the DLL's demands are held between its calls)",
                                  message="ramped DLL demands are not supported")
+    if sd.has("EXavrSWAP"):        # OpenFAST >= v3: the extended avrSWAP (records 1001-1018)
+        rec.put(deck, "servo.discon.extended_interface", _flag(sd, "EXavrSWAP", True), sd.src("EXavrSWAP"))
     if sd.has("Ptch_Cntrl"):
         rec.put(deck, "servo.discon.individual_pitch", _switch(sd, "Ptch_Cntrl") == 1, sd.src("Ptch_Cntrl"))
     fc = _num(sd, "BPCutoff")

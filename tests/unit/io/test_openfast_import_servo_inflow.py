@@ -413,3 +413,31 @@ def test_turbsim_file_missing_is_a_data_file_error(tmp_path):
     with pytest.raises(DataFileError) as e:
         map_inflowwind(ctx, iw, {})
     assert e.value.key == "FileName_BTS" and e.value.line == iw.keys.line_of("FileName_BTS")
+
+
+def test_imported_rosco_infile_finds_its_performance_file_from_any_working_folder(tmp_path, monkeypatch):
+    """The DISCON.IN is passed unpatched (absolute accINFILE): ROSCO resolves its PerfFileName
+    (Cp_Ct_Cq...) relative to the DISCON.IN's folder, not to the working folder of the run."""
+    import numpy as np
+
+    from openfloat.modules.servo.discon import DisconController, DisconInputs
+
+    fst_path = _deck_path(*DECKS["nrel5mw"])
+    _, _, _, deck = _import(fst_path)
+    d = deck["servo"]["discon"]
+    infile = Path(d["infile"])
+    perf = next(line.split()[0].strip('"') for line in infile.read_text().splitlines() if "PerfFileName" in line)
+    assert not Path(perf).is_absolute() and (infile.parent / perf).is_file()
+    run_dir = tmp_path / "elsewhere"
+    run_dir.mkdir()
+    monkeypatch.chdir(run_dir)
+    assert not (run_dir / perf).exists()
+    c = DisconController(d["library"], infile, dt=0.0125, n_blades=3, outname=str(run_dir / "t.SrvD"))
+    try:
+        w = 1000.0 * math.pi / 30                       # HSS rad/s, region 2 of the NREL 5-MW
+        for i in range(80):                             # 1 s
+            y = c.step(i * 0.0125, DisconInputs(gen_speed=w, rotor_speed=w / 97.0, hub_wind=9.0,
+                                                bl_pitch=np.zeros(3)))
+        assert y.gen_torque > 0 and y.contactor == 1
+    finally:
+        c.close()
