@@ -16,7 +16,10 @@ so that ``F-`` is Hermitian, ``F-(w2, w1, b2, b1) = conj F-(w1, w2, b1, b2)``, `
 ``F+(w2, w1, b2, b1) = F+(w1, w2, b1, b2)``, and the diagonal ``F-(w, w, b, b)`` is the (real) mean
 drift per unit amplitude squared of the ``.7/.8/.9`` files. WAMIT writes one triangle (the IEA-15
 UMaineSemi files: PER1 <= PER2); the other half is filled by that symmetry, and when a file holds
-both halves the reader checks them against each other (:func:`qtf_symmetry_error`).
+both halves the reader checks them against each other (:func:`qtf_symmetry_error`). The mirror swaps
+the two *waves* (frequency and heading together); HydroDyn's WAMIT2 reader fills
+``F(w2, w1, b1, b2) = conj F(w1, w2, b1, b2)`` (headings not swapped), which is the same for
+unidirectional files (b1 = b2, as the IEA-15 files) but not for a bidirectional file with b1 != b2.
 
 :func:`read_wamit_out_drift` reads the mean drift forces of a WAMIT ``.out`` log (pressure
 integration tables), an independent source for the diagonal of ``.12d``.

@@ -262,7 +262,8 @@ SCHEMA = {
     "drift": Field("section", schema=DRIFT, default={}, description="second-order mean / slow drift"),
     "second_order": Field("section", schema=SECOND_ORDER, default={},
                           description="second-order wave loads: difference (mean / Newman / full QTF) and sum "
-                                      "frequency (full QTF), as HydroDyn's WAMIT2; overrides hydro.drift.method"),
+                                      "frequency (full QTF), as HydroDyn's WAMIT2; hydro.drift.method must be none "
+                                      "or agree with it"),
     "members": Field("list", schema=MEMBER, default=None, description="Morison strip-theory members"),
     "morison": Field("section", schema=MORISON, default={}, description="Morison options"),
     "additional": Field("section", schema=ADDITIONAL, default={}, description="additional loads (HydroDyn Add*)"),

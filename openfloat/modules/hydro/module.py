@@ -136,7 +136,7 @@ class HydroModule(Module):
         info: dict = {}
         from openfloat.modules.hydro.second_order_setup import resolve_second_order
 
-        plan = resolve_second_order(config)
+        plan = resolve_second_order(config, err)
         wamit, hull_volume, hull_cob, kochin = self._potential_flow_data(config, context, rest, info, err, plan)
         needs_wamit = (config["hydrostatics"] == "wamit" or config["added_mass"] == "wamit_infinite"
                        or config["radiation"]["method"] != "none"

@@ -31,8 +31,14 @@ class SecondOrderPlan:
     key: str                 # deck key that chose the difference method (for messages)
 
 
-def resolve_second_order(config: dict) -> SecondOrderPlan:
-    """Plan from a validated hydro config (see module doc)."""
+def resolve_second_order(config: dict, err=None) -> SecondOrderPlan:
+    """Plan from a validated hydro config (see module doc). err(key, msg, value, expected) -> DeckError
+    (default: a plain DeckError); a hydro.drift.method that disagrees with hydro.second_order.difference,
+    and second_order keys set away from their defaults that the chosen methods do not use, are errors
+    (nothing asked for is dropped)."""
+    if err is None:
+        def err(key, msg, value=None, expected=None):
+            return DeckError(msg, key=key, value=value, expected=expected)
     so = config.get("second_order") or {}
     dr = config.get("drift") or {"method": "none", "file_ext": ".12d"}
     diff = so.get("difference")
@@ -42,10 +48,30 @@ def resolve_second_order(config: dict) -> SecondOrderPlan:
         key = "hydro.drift.method"
     else:
         form = so.get("newman_form", "geometric")
+        if dr["method"] != "none" and _FROM_DRIFT[dr["method"]] != (diff, form if diff == "newman" else "arithmetic"):
+            raise err("hydro.drift.method", f"hydro.drift.method disagrees with hydro.second_order.difference "
+                      f"({diff}{', ' + form if diff == 'newman' else ''})", dr["method"],
+                      "none (hydro.second_order decides) or the same method")
+    sum_ = so.get("sum") or "none"
+    from openfloat.modules.hydro.config import SECOND_ORDER
+
+    used = {"difference", "sum"}
+    if diff == "newman" and key != "hydro.drift.method":
+        used.add("newman_form")
+    if diff in ("mean", "newman", "full_qtf"):
+        used.add("difference_file")
+    if diff == "full_qtf":
+        used |= {"difference_omega_min", "difference_omega_max", "wave_dt"}
+    if sum_ == "full_qtf":
+        used |= {"sum_file", "sum_omega_min", "sum_omega_max", "wave_dt"}
+    for k, f in SECOND_ORDER.items():
+        if k not in used and k in so and so[k] != f.default:
+            raise err(f"hydro.second_order.{k}", f"has no effect with difference: {diff}, sum: {sum_}", so[k],
+                      f"the default ({f.default}) or a method that uses it")
     drift_method = {"none": "none", "full_qtf": "none", "mean": "mean",
                     "newman": "newman_geometric" if form == "geometric" else "newman"}[diff]
     dfile = so.get("difference_file") if diff in ("mean", "newman") else None
-    return SecondOrderPlan(difference=diff, newman_form=form, sum=so.get("sum") or "none", drift_method=drift_method,
+    return SecondOrderPlan(difference=diff, newman_form=form, sum=sum_, drift_method=drift_method,
                            drift_ext=dr.get("file_ext", ".12d") if drift_method != "none" and dfile is None else None,
                            drift_file=dfile, key=key)
 

@@ -304,3 +304,29 @@ def test_module_errors_name_the_key(tmp_path):
     with pytest.raises(DeckError) as ei:
         _module({"wamit": root, "second_order": {"difference": "fullqtf"}})
     assert ei.value.key == "hydro.second_order.difference"
+
+
+def test_plan_maps_old_keys_and_rejects_conflicts_and_unused_keys():
+    from openfloat.modules.hydro.config import SCHEMA
+    from openfloat.modules.hydro.second_order_setup import resolve_second_order
+
+    def plan(h):
+        return resolve_second_order(validate(h, SCHEMA, Where("t.yaml"), "hydro"))
+
+    assert plan({}).difference == "none" and plan({}).sum == "none"
+    p = plan({"drift": {"method": "newman_geometric", "file_ext": ".8"}})
+    assert (p.difference, p.newman_form, p.drift_method, p.drift_ext) == ("newman", "geometric", "newman_geometric", ".8")
+    p = plan({"drift": {"method": "newman"}, "second_order": {"difference": "newman", "newman_form": "arithmetic"}})
+    assert p.drift_method == "newman"
+    p = plan({"second_order": {"difference": "full_qtf", "sum": "full_qtf"}})
+    assert (p.difference, p.sum, p.drift_method, p.drift_ext) == ("full_qtf", "full_qtf", "none", None)
+    with pytest.raises(DeckError) as ei:
+        plan({"drift": {"method": "newman"}, "second_order": {"difference": "full_qtf"}})
+    assert ei.value.key == "hydro.drift.method"
+    for so in ({"difference": "newman", "difference_omega_max": 1.0}, {"sum_file": "x.12s"},
+               {"difference": "mean", "wave_dt": 0.1}, {"difference": "full_qtf", "sum_omega_max": 2.0}):
+        with pytest.raises(DeckError, match="no effect") as ei:
+            plan({"second_order": so})
+        assert ei.value.key.startswith("hydro.second_order.")
+    with pytest.raises(DeckError, match="no effect"):
+        plan({"drift": {"method": "newman"}, "second_order": {"newman_form": "arithmetic"}})
