@@ -97,6 +97,9 @@ def _map_potential_flow(ctx, hd, deck, put):
             raise hd.unsupported(key, v, "0 (the WAMIT data are about the platform reference point)")
     if hd.has("NAddDOF") and hd.get("NAddDOF", int) != 0:
         raise hd.unsupported("NAddDOF", hd.get("NAddDOF", int), "0 (no generalized WAMIT modes)")
+    for key in ("PtfmSgF", "PtfmSwF", "PtfmHvF", "PtfmRF", "PtfmPF", "PtfmYF"):  # HydroDyn v2 force flags
+        if hd.has(key) and hd.raw(key) is False:
+            raise hd.unsupported(key, False, "True (openfloat applies the potential-flow loads in all six DOFs)")
     if hd.has("PtfmYMod") and hd.get("PtfmYMod", int) != 0:
         raise hd.unsupported("PtfmYMod", hd.get("PtfmYMod", int), "0 (static reference yaw)")
     # excitation
@@ -121,7 +124,8 @@ def _map_potential_flow(ctx, hd, deck, put):
         put("radiation.t_cut", hd.get("RdtnTMax", float), "RdtnTMax")
         dt_r = _num(hd, "RdtnDT")
         if dt_r is not None and ctx.dt and abs(dt_r - ctx.dt) > 1e-9 * ctx.dt:
-            rec.drop(hd.src("RdtnDT"), dt_r, f"the radiation kernel is sampled at the simulation step DT = {ctx.dt:g} s")
+            rec.drop(hd.src("RdtnDT"), dt_r,
+                     f"the radiation kernel is sampled at the simulation step DT = {ctx.dt:g} s")
     _map_second_order(ctx, hd, put, root)
     # additional loads
     for key, deck_key, shape in (("AddF0", "preload", (6, 1)), ("AddCLin", "linear_stiffness", (6, 6)),
@@ -273,8 +277,9 @@ def _drop_outputs(ctx, hd):
     for key, why in (("NMOutputs", "member output channels (M#N#...) are not produced"),
                      ("NJOutputs", "joint output channels (J#...) are not produced")):
         if hd.has(key) and hd.get(key, int, 0) > 0:
-            rec.drop(hd.src(key), hd.get(key, int), why)
+            rec.drop(hd.src(key), hd.get(key, int), why, significant=False)
     if hd.has("OutAll") and hd.raw("OutAll") is True:
-        rec.drop(hd.src("OutAll"), True, "all member/joint output channels: not produced")
+        rec.drop(hd.src("OutAll"), True, "all member/joint output channels: not produced", significant=False)
     if hd.has("HDSum") and hd.raw("HDSum") is True:
-        rec.drop(hd.src("HDSum"), True, "HydroDyn's summary file is not written (openfloat prints its own summary)")
+        rec.drop(hd.src("HDSum"), True, "HydroDyn's summary file is not written (openfloat prints its own summary)",
+                 significant=False)

@@ -106,7 +106,8 @@ class _Coefficients:
         if mod == 3:
             r = self.by_member.get(member_id)
             if r is None:
-                raise _unsupported(hd, row, "MCoefMod", mod, "a row for this MemberID in the member-based coefficient table",
+                raise _unsupported(hd, row, "MCoefMod", mod,
+                                   "a row for this MemberID in the member-based coefficient table",
                                    f"member {member_id} has MCoefMod 3 but no member-based coefficients")
             c1, c2 = f"Member{name}1", f"Member{name}2"
             if c1 not in r.values:
@@ -249,7 +250,8 @@ def hydrodyn_members(ctx: FstContext, hd: ModuleFile, reference_point=(0.0, 0.0,
             max(v) - min(v) > 1e-12 for v in ([c_at(n, s) for s in _breaks(coefs, mod, x1, x2)] for n in relevant))
         n_pieces = int(math.ceil(length / div - 1e-9)) if varies else 1
         if varies:
-            rec.note(f"{_src(hd, r, 'MCoefMod')}: member {mid}'s coefficients vary along it (MCoefMod {mod}): split into "
+            rec.note(f"{_src(hd, r, 'MCoefMod')}: member {mid}'s coefficients vary along it (MCoefMod {mod}): "
+                     "split into "
                      f"{n_pieces} members of <= MDivSize = {div:g} m, each with the coefficients at its mid-point")
         for k in range(n_pieces):
             sa, sb = k / n_pieces, (k + 1) / n_pieces
@@ -306,15 +308,17 @@ def _drop_member_extras(ctx, hd, r, coefs, mod, mid, prop_pot, tapered, c_at):
         if ignored:
             rec.drop(coefs.source(mod, ignored[0], mid), {n: c_at(n, 0.5) for n in ignored},
                      f"member {mid} has PropPot TRUE: potential flow carries its inertia, pressure and buoyancy, "
-                     "Morison only its viscous drag (as HydroDyn)")
+                     "Morison only its viscous drag (as HydroDyn)", significant=False)
     if not tapered:
         names = ("AxCd",) if prop_pot else ("AxCd", "AxCa", "AxCp")
         vals = {n: c_at(n, 0.5) for n in names if abs(c_at(n, 0.5)) > 0}
         if vals:
             rec.drop(coefs.source(mod, next(iter(vals)), mid), vals,
-                     f"member-level axial coefficients act on tapered sections; member {mid} is not tapered")
+                     f"member-level axial coefficients act on tapered sections; member {mid} is not tapered",
+                     significant=False)
     if "MHstLMod" in r.values and not prop_pot:
         rec.drop(_src(hd, r, "MHstLMod"), r["MHstLMod"], "openfloat integrates the submerged volume of each member "
                  "exactly (hydrostatics up to the still-water level)")
     if "MSpinOrient" in r.values and r["MSpinOrient"]:
-        rec.drop(_src(hd, r, "MSpinOrient"), r["MSpinOrient"], "spin orientation matters for rectangular members only")
+        rec.drop(_src(hd, r, "MSpinOrient"), r["MSpinOrient"], "spin orientation matters for rectangular members only",
+                 significant=False)

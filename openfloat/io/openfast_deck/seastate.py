@@ -58,14 +58,16 @@ def _list(mf: ModuleFile, key: str, n: int) -> list[float]:
 def use_file_environment(ctx: FstContext, mf: ModuleFile, deck: dict) -> None:
     """WtrDens/WtrDpth/MSL2SWL written as numbers in a module file (v3 HydroDyn, or a number instead of
     DEFAULT in a SeaState file): checked against the .fst when it has them, else used (environment)."""
-    for key, attr, deck_key in (("WtrDens", "water_density", "water_density"), ("WtrDpth", "water_depth", "water_depth"),
+    for key, attr, deck_key in (("WtrDens", "water_density", "water_density"),
+                                ("WtrDpth", "water_depth", "water_depth"),
                                 ("MSL2SWL", "msl2swl", None)):
         v = _num(mf, key)
         if v is None:
             continue
         src = mf.src(key)
-        if ctx.fst is not None and ctx.fst.has(key) and _num(ctx.fst, key) is not None:
-            check_depth_consistency(key, v, _num(ctx.fst, key), src)
+        fst_v = _num(ctx.fst, key) if ctx.fst is not None and ctx.fst.has(key) else None
+        if fst_v is not None and (deck_key is None or fst_v > 0):  # v3 .fst files write 0 for "in the module file"
+            check_depth_consistency(key, v, fst_v, src)
             continue
         if deck_key is None:
             if abs(v) > 0.0:
@@ -155,12 +157,13 @@ def _map_waves(ctx, ss, put, unsupported, wave_mod, phase_deg, wave_dir):
         put("omega_max", nyquist, "WaveDT")
         if hi is not None:
             ctx.record.drop(ss.src("WvHiCOff"), hi, f"above pi / WaveDT = {nyquist:.4g} rad/s, the highest frequency "
-                            "of OpenFAST's wave IFFT, which is used as omega_max")
+                            "of OpenFAST's wave IFFT, which is used as omega_max", significant=False)
     else:
         put("omega_max", float(hi), "WvHiCOff")
         if wave_dt is not None:
             ctx.record.drop(ss.src("WaveDT"), wave_dt, "OpenFAST's wave time grid: openfloat sums the components at "
-                            "the simulation time (pi / WaveDT is above WvHiCOff, so it cuts no component)")
+                            "the simulation time (pi / WaveDT is above WvHiCOff, so it cuts no component)",
+                            significant=False)
     if lo > 0:
         put("omega_min", float(lo), "WvLowCOff")
     if wave_mod == 2:
@@ -212,7 +215,8 @@ def _map_waves(ctx, ss, put, unsupported, wave_mod, phase_deg, wave_dir):
                     "phases: compare statistics, not time series")
     if ss.has("WaveSeed(2)"):
         ctx.record.drop(ss.src("WaveSeed(2)"), ss.raw("WaveSeed(2)"),
-                        "OpenFAST's second seed / generator choice: openfloat uses its own seeded generator (PCG64)")
+                        "OpenFAST's second seed / generator choice: openfloat uses its own seeded generator (PCG64)",
+                        significant=False)
     if ss.has("WaveNDAmp"):
         put("random_amplitudes", bool(ss.get("WaveNDAmp", bool)), "WaveNDAmp")
 
@@ -245,7 +249,7 @@ def _map_probes(ctx, ss, put):
     n = ss.get("NWaveElev", int)
     if n <= 0:
         ctx.record.drop(ss.src("NWaveElev"), n, "no wave-elevation probe requested; openfloat still writes Wave1Elev "
-                        "at (0, 0) when the OutList asks for it")
+                        "at (0, 0) when the OutList asks for it", significant=False)
         return
     xs = _list(ss, "WaveElevxi", n)
     ys = _list(ss, "WaveElevyi", n)
@@ -258,7 +262,7 @@ def _drop_rest(ctx, ss, unsupported, wave_mod):
     grid = {key: ss.raw(key) for key in ("X_HalfWidth", "Y_HalfWidth", "Z_Depth", "NX", "NY", "NZ") if ss.has(key)}
     if grid:
         drop(ss.src(next(iter(grid))), grid, "SeaState's kinematics grid: openfloat evaluates the waves at the strip "
-             "nodes themselves, no grid")
+             "nodes themselves, no grid", significant=False)
     if wave_mod and ss.has("ConstWaveMod") and ss.get("ConstWaveMod", int, 0) != 0:
         raise unsupported("ConstWaveMod", "0 (no constrained wave)")
     if wave_mod and ss.has("MCFD") and (_num(ss, "MCFD", 0.0) or 0.0) > 0:
@@ -269,7 +273,7 @@ def _drop_rest(ctx, ss, unsupported, wave_mod):
                  "modelled: first-order waves only; second-order platform loads are HydroDyn's DiffQTF/SumQTF")
     if ss.has("NWaveKin") and (ss.get("NWaveKin", int, 0) or 0) > 0:
         drop(ss.src("NWaveKin"), ss.raw("NWaveKin"), "wave-kinematics output points (WaveNVel.. channels) are not "
-             "produced")
+             "produced", significant=False)
 
 
 def check_depth_consistency(name: str, file_value: float, fst_value: float, src) -> None:

@@ -108,3 +108,45 @@ def module_file(tmp_path: Path, text: str, name: str = "hd.dat", label: str = "H
     p = tmp_path / name
     p.write_text(text)
     return ModuleFile.read(p, label)
+
+
+def hydrodyn_v3_text(*, force_flags: str = "True", member_row: str = "1 1 2 1 1 0.5 1 TRUE", pot_mod: int = 0,
+                     pot_file: str = "unused") -> str:
+    """A HydroDyn v2.03 (OpenFAST v3) layout: environment and waves in the file, fewer table columns."""
+    t = ["------- HydroDyn v2.03.* Input File ----", "v3 layout", "False   Echo - x",
+         "---------------------- ENVIRONMENTAL CONDITIONS ----",
+         "1025   WtrDens - x", "200   WtrDpth - x", "0   MSL2SWL - x",
+         "---------------------- WAVES ----",
+         "1   WaveMod - x", "0   WaveStMod - x", "630   WaveTMax - x", "0.25   WaveDT - x", "4   WaveHs - x",
+         "12   WaveTp - x", "DEFAULT   WavePkShp - x", "0   WvLowCOff - x", "500   WvHiCOff - x", "0   WaveDir - x",
+         "0   WaveDirMod - x", "1   WaveDirSpread - x", "1   WaveNDir - x", "90   WaveDirRange - x",
+         "123456789   WaveSeed(1) - x", "1011121314   WaveSeed(2) - x", "TRUE   WaveNDAmp - x",
+         '""   WvKinFile - x', "1   NWaveElev - x", "0   WaveElevxi - x", "0   WaveElevyi - x",
+         "---------------------- CURRENT ----", "0   CurrMod - x",
+         "---------------------- FLOATING PLATFORM ----",
+         f"{pot_mod}   PotMod - x", f'"{pot_file}"   PotFile - x', "1   WAMITULEN - x", "5000   PtfmVol0 - x",
+         "---------------------- FLOATING PLATFORM FORCE FLAGS ----",
+         f"{force_flags}   PtfmSgF - x", "True   PtfmSwF - x", "True   PtfmHvF - x", "True   PtfmRF - x",
+         "True   PtfmPF - x", "True   PtfmYF - x",
+         "---------------------- AXIAL COEFFICIENTS ----",
+         "1   NAxCoef - x", "AxCoefID AxCd AxCa AxCp", "(-) (-) (-) (-)", "1 0.0 0.0 1.0",
+         "---------------------- MEMBER JOINTS ----",
+         "2   NJoints - x", "JointID Jointxi Jointyi Jointzi JointAxID JointOvrlp [JointOvrlp= 0: do nothing]",
+         "(-) (m) (m) (m) (-) (switch)", "1 0 0 -30 1 0", "2 0 0 5 1 0",
+         "---------------------- MEMBER CROSS-SECTION PROPERTIES ----",
+         "1   NPropSets - x", "PropSetID PropD PropThck", "(-) (m) (m)", "1 8.0 0.05",
+         "---------------------- SIMPLE HYDRODYNAMIC COEFFICIENTS (model 1) ----",
+         "SimplCd SimplCdMG SimplCa SimplCaMG SimplCp SimplCpMG SimplAxCa SimplAxCaMG SimplAxCp SimplAxCpMG",
+         "(-) " * 10, "0.8 0.8 1.0 1.0 1.0 1.0 1.0 1.0 1.0 1.0",
+         "---------------------- DEPTH-BASED HYDRODYNAMIC COEFFICIENTS (model 2) ----",
+         "0   NCoefDpth - x", "Dpth DpthCd DpthCdMG DpthCa DpthCaMG DpthCp DpthCpMG DpthAxCa DpthAxCaMG DpthAxCp "
+         "DpthAxCpMG", "(m) " + "(-) " * 10,
+         "---------------------- MEMBER-BASED HYDRODYNAMIC COEFFICIENTS (model 3) ----",
+         "0   NCoefMembers - x", "MemberID MemberCd1 MemberCd2", "(-) (-) (-)",
+         "-------------------- MEMBERS ----",
+         "1   NMembers - x", "MemberID MJointID1 MJointID2 MPropSetID1 MPropSetID2 MDivSize MCoefMod PropPot "
+         "[MCoefMod=1: use simple coeff table]", "(-) " * 8, member_row,
+         "---------------------- FILLED MEMBERS ----", "0   NFillGroups - x",
+         "---------------------- MARINE GROWTH ----", "0   NMGDepths - x",
+         "---------------------- OUTPUT ----", "False   HDSum - x", "False   OutAll - x", "END"]
+    return "\n".join(t) + "\n"

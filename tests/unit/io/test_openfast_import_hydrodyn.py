@@ -306,3 +306,21 @@ def test_v3_layout_environment_and_waves_inside_hydrodyn(tmp_path):
     with pytest.raises(DeckError) as e:
         _map(tmp_path, text, env=True, depth=150.0)
     assert e.value.key == "WtrDpth" and e.value.value == 220.0
+
+
+def test_v3_hydrodyn_layout_with_fewer_columns(tmp_path):
+    """HydroDyn v2.03 tables (no MSecGeom/MHstLMod, no SimplAxCd/Cb, 4-column axial table) read by their
+    headers; the waves of the file map to the sea state, its depth to the environment."""
+    from tests.unit.io.openfast_hydro_files import hydrodyn_v3_text
+
+    ctx, _, deck = _map(tmp_path, hydrodyn_v3_text(), env=False)
+    (m,) = deck["hydro"]["members"]
+    assert (m["joint1"], m["joint2"], m["diameter"], m["cd"]) == ([0.0, 0.0, -30.0], [0.0, 0.0, 5.0], 8.0, 0.8)
+    assert m["terms"] == "drag_only" and m["max_strip_length"] == 0.5
+    sea = deck["environment"]["sea_state"]
+    assert (sea["waves"], sea["height"], sea["period"]) == ("regular", 4.0, 12.0)
+    assert deck["environment"]["water_depth"] == 200.0
+    (tmp_path / "body.1").write_text("0\n")
+    with pytest.raises(UnsupportedInput) as e:
+        _map(tmp_path, hydrodyn_v3_text(force_flags="False", pot_mod=1, pot_file="body"), env=False)
+    assert e.value.key == "PtfmSgF"

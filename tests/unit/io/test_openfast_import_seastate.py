@@ -74,7 +74,10 @@ def test_seastate_files_match_openfast_io(tmp_path, path):
     assert sea.get("omega_min", 0.0) == ref["WvLowCOff"]
     assert sea["random_amplitudes"] == ref["WaveNDAmp"]
     assert sea["seed"] == ref["WaveSeed1"] % 2 ** 31
-    assert "gamma" not in sea if str(ref["WavePkShp"]).strip('"').lower() == "default" else sea["gamma"] == ref["WavePkShp"]
+    if str(ref["WavePkShp"]).strip('"').lower() == "default":
+        assert "gamma" not in sea
+    else:
+        assert sea["gamma"] == ref["WavePkShp"]
     assert any("cannot be reproduced" in n for n in ctx.record.notes)
 
 
@@ -140,7 +143,8 @@ def test_current_profiles_and_default_direction(tmp_path):
                         CurrDIV="0.1", CurrDIDir="90")
     cur = sea["current"]
     assert cur["subsurface_speed"] == 0.5 and cur["subsurface_direction_deg"] == 20.0  # DEFAULT = WaveDir
-    assert (cur["near_surface_speed"], cur["near_surface_ref_depth"], cur["near_surface_direction_deg"]) == (0.2, 30.0, 45.0)
+    near = (cur["near_surface_speed"], cur["near_surface_ref_depth"], cur["near_surface_direction_deg"])
+    assert near == (0.2, 30.0, 45.0)
     assert (cur["uniform_speed"], cur["uniform_direction_deg"]) == (0.1, 90.0)
     _valid(sea)
 
