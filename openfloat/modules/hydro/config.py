@@ -222,7 +222,9 @@ SECOND_ORDER = {
     "sum_file": Field("path", must_exist=False, default=None,
                       description="sum-frequency QTF file (default: the WAMIT root + '.12s')"),
     "difference_omega_min": Field("float", "rad/s", minimum=0.0, default=0.0,
-                                  description="lowest difference frequency kept (HydroDyn WvLowCOffD)"),
+                                  description="lowest difference frequency kept (HydroDyn WvLowCOffD; > 0 also drops "
+                                              "the mean drift, as HydroDyn; full_qtf only, HydroDyn's NewmanApp "
+                                              "ignores it)"),
     "difference_omega_max": Field("float", "rad/s", minimum=0.0, exclusive_minimum=True, default=3.5,
                                   description="highest difference frequency kept (HydroDyn WvHiCOffD)"),
     "sum_omega_min": Field("float", "rad/s", minimum=0.0, default=0.0,

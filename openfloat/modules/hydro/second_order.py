@@ -21,9 +21,9 @@ diagonal gives the mean drift ``sum_j a_j^2 D_j``; Newman's QTF ``(D_j + D_k)/2`
 The QTF is interpolated at the component pairs bilinearly in (w_1, w_2) (separable weights: the
 table's frequency axis ramped linearly to zero below its first frequency, zero above its last) and
 bilinearly in (b_1, b_2) (``excitation._heading_weights``: a one-heading table must match the sea).
-The difference frequency 0 (the mean drift) is always kept; other difference frequencies outside
-[omega_min, omega_max] and sum frequencies outside theirs are dropped (HydroDyn WvLowCOffD/WvHiCOffD,
-WvLowCOffS/WvHiCOffS).
+Pairs whose difference frequency |w_j - w_k| is outside [omega_min, omega_max], or whose sum frequency is
+outside its own range, are dropped (HydroDyn WvLowCOffD/WvHiCOffD, WvLowCOffS/WvHiCOffS); as in HydroDyn,
+a difference omega_min > 0 therefore also drops the mean drift (difference frequency 0).
 
 Cost: with every w_j = m_j dw on a grid (the irregular seas of sea_state.py; repeat period
 T = 2 pi / dw), ``F(t_n)`` at t_n = n T / N is exact by binning each pair's product at the index
@@ -277,10 +277,10 @@ class SecondOrderLoads:
                     r = rows[r0:r0 + step]
                     prod = c[r][:, None] * cc[cols][None, :]
                     f = np.abs(ws[np.ix_(r, cols)])
-                    keep = (f >= lo * (1 - 1e-12)) & (f <= hi * (1 + 1e-12))
                     if sign < 0:
                         zero = np.abs(w[r][:, None] - w[cols][None, :]) <= 1e-9 * max(1.0, float(w.max()))
-                        keep |= zero
+                        f = np.where(zero, 0.0, f)
+                    keep = (f >= lo * (1 - 1e-12)) & (f <= hi * (1 + 1e-12))
                     prod = np.where(keep, prod, 0.0)
                     n_kept += int(keep.sum())
                     if wrap:

@@ -156,11 +156,15 @@ def test_cut_offs():
     Qd = _hermitian(wt.size, 1, seed=5)
     Qs = _hermitian(wt.size, 1, seed=6, kind="sum")
     kw = dict(omega=w, amplitude=a, phase=ph, heading=b, wavenumber=k, dt=0.05, t_max=50.0)
-    L = SecondOrderLoads.from_components(diff=(wt, ZERO, Qd), diff_cutoff=(0.35, 3.0), **kw)
+    L = SecondOrderLoads.from_components(diff=(wt, ZERO, Qd), diff_cutoff=(0.0, 0.25), **kw)
     np.testing.assert_allclose(L.series, np.broadcast_to(L.mean, L.series.shape), rtol=1e-12)  # 0.3 rad/s dropped
-    L = SecondOrderLoads.from_components(sum=(wt, ZERO, Qs), sum_cutoff=(1.4, 1.6), **kw)          # keep w1 + w2 only
+    assert np.abs(L.mean).min() > 0
+    L = SecondOrderLoads.from_components(diff=(wt, ZERO, Qd), diff_cutoff=(0.1, 3.0), **kw)     # HydroDyn: no mean
     t = np.arange(L.series.shape[0]) * L.dt
     c = a * np.exp(-1j * ph)
+    cf = 2 * np.real(c[0] * np.conj(c[1]) * Qd[2, 1, 0, 0][None, :] * np.exp(1j * 0.3 * t)[:, None])
+    assert np.all(L.mean == 0) and np.abs(L.series - cf).max() < 1e-12 * np.abs(cf).max()
+    L = SecondOrderLoads.from_components(sum=(wt, ZERO, Qs), sum_cutoff=(1.4, 1.6), **kw)          # keep w1 + w2 only
     cf = 2 * np.real(c[0] * c[1] * Qs[2, 1, 0, 0][None, :] * np.exp(1j * 1.5 * t)[:, None])
     assert np.abs(L.series - cf).max() < 1e-12 * np.abs(cf).max()
 
