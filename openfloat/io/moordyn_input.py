@@ -7,7 +7,7 @@ Sections recognised (by keyword in the ``----`` header lines, any order):
     Attachment: Fixed/Anchor, Vessel/Coupled/CpldPin/Body<n>/Turbine<n> (attached to body n), Free/Connect.
   * ``LINES`` / ``LINE PROPERTIES``: ID LineType AttachA(NodeAnch) AttachB(NodeFair) UnstrLen NumSegs Outputs.
   * ``OPTIONS`` / ``SOLVER OPTIONS``: ``value name`` rows (dtM, kBot, cBot, WtrDpth, rhoW, g, dtIC, ...).
-  * ``FAILURE``: Point Line(s) FailTime FailTen (v2) -> ``options['failures']``.
+  * ``FAILURE``: [FailID] Point Line(s) FailTime FailTen (v2; OpenFAST v5 adds FailID) -> ``options['failures']``.
   * ``OUTPUTS``: channel names -> ``options['outputs']``.
 Bodies and rods (v2 ``BODIES``, ``RODS``) are not supported: a non-empty section raises DeckError.
 v1 count lines (``3  NLines - ...``) are skipped.  Every bad row raises DeckError with file and line.
@@ -276,16 +276,23 @@ def _read_options(rows, *, file):
 
 
 def _read_failures(rows, *, file):
+    """FAILURE rows ``[FailID] Point Line(s) FailTime FailTen``: OpenFAST v5's MoorDyn leads with a
+    FailID column (MoorDyn.f90), MoorDyn v2.0 does not; line ids are comma-separated ("1,2" or "1, 2")."""
     header, units, data = parse_table(rows, file=file, section="FAILURE")
+    has_id = bool(header) and header[0].lower() in ("failid", "id", "fail")
     out = []
     for lineno, t in data:
-        if len(t) < 4:
-            raise DeckError("failure row needs Point Line(s) FailTime FailTen", file=file, line=lineno,
+        toks = re.sub(r"\s*,\s*", ",", " ".join(t)).split()
+        if has_id:
+            toks = toks[1:]
+        if len(toks) < 4:
+            raise DeckError("failure row needs [FailID] Point Line(s) FailTime FailTen", file=file, line=lineno,
                             value=" ".join(t))
         try:
-            lines = [int(x) for x in t[1].split(",") if x]
-            out.append(dict(point=int(t[0]), lines=lines, time=_num(t[2], file=file, line=lineno, key="FailTime"),
-                            tension=_num(t[3], file=file, line=lineno, key="FailTen")))
+            lines = [int(x) for x in toks[1].split(",") if x]
+            out.append(dict(point=int(toks[0]), lines=lines,
+                            time=_num(toks[2], file=file, line=lineno, key="FailTime"),
+                            tension=_num(toks[3], file=file, line=lineno, key="FailTen")))
         except ValueError:
             raise DeckError("bad failure row", file=file, line=lineno, value=" ".join(t)) from None
     return out

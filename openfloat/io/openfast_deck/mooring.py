@@ -4,12 +4,13 @@ The mooring file stays the data source: ``mooring.file`` (absolute) with its ``f
 run time by :func:`openfloat.io.map_input.read_map_input` / :func:`openfloat.io.moordyn_input.
 read_moordyn_input`, which the mapper also runs once so that a bad file fails at import, with its
 line. The mapper writes the model (MAP++ -> ``quasi_static``, MoorDyn -> ``lumped_mass``) and the
-run options the file carries (MoorDyn dtM -> ``dt``, kBot/cBot -> ``kbot``/``cbot``, TmaxIC ->
-``initial_settle``, node-position outputs -> ``node_outputs``; MAP++ ``damage_time`` -> ``failures``),
-and accounts for every other input: a recorded drop with the reason, or :class:`UnsupportedInput`
-where running without it would change the physics (MoorDyn bodies, rods, wave and current
-kinematics, seabed friction, visco-elastic or non-linear line properties, a water depth other than
-the .fst's; MAP++'s lumped-mass option, wave kinematics, ``omit_contact``, ``linear_spring``).
+run options the file carries (MoorDyn dtM -> ``dt``, tScheme -> ``scheme``, kBot/cBot ->
+``kbot``/``cbot``, TmaxIC -> ``initial_settle``, node-position outputs -> ``node_outputs``), and
+accounts for every other input: a recorded drop with the reason, or :class:`UnsupportedInput` where
+running without it would change the physics (MoorDyn bodies, rods, wave and current kinematics,
+seabed friction, visco-elastic or non-linear line properties, a water depth other than the .fst's;
+MAP++'s lumped-mass option, ``omit_contact``, ``linear_spring``). MAP++ inputs that MAP++ itself
+reads but ignores (``damage_time``, ``ref_position``, ``wave_kinematics``) are drops saying so.
 
 Channels (:data:`MOORING_CHANNEL_ALIASES`, :func:`openfloat_channel`): MAP++ writes what the line
 flags ask for as ``T[i]`` (TENSION_FAIR), ``T_a[i]`` (TENSION_ANCH), ``H[i]``, ``V[i]``, ...
@@ -246,13 +247,11 @@ def _map_map(ctx: FstContext, path: Path, deck: dict) -> None:
             raise UnsupportedInput(src, word, "MAP++'s quasi-static solution; for dynamic lines use MoorDyn "
                                    "(CompMooring = 3)", message="MAP++'s lumped-mass option is not supported")
         elif word == "wave_kinematics":
-            raise UnsupportedInput(src, word, "still-water lines (no wave kinematics in the mooring)",
-                                   message="wave kinematics in the MAP++ lines are not supported")
+            rec.drop(src, word, "MAP++ refuses it with a warning and runs without wave kinematics (mapinit.c "
+                                "check_wave_kinematics_flag), as openfloat does", significant=False)
         elif word == "ref_position":
-            vals = [_number(v) for v in t[1:4]]
-            if any(v is None for v in vals) or any(v != 0.0 for v in vals):
-                raise UnsupportedInput(src, " ".join(t[1:]), "ref_position 0 0 0 (vessel nodes relative to "
-                                       "the platform reference point)")
+            rec.drop(src, " ".join(t[1:]), "MAP++ reads it but does not use it (the reference-origin offset is "
+                                           "commented out in mapapi.c and lineroutines.c)", significant=False)
         else:
             rec.drop(src, " ".join(t), "not a MAP++ option openfloat knows (MAP++ warns and ignores it)")
     # line flags: outputs, failures, and the flags that change the line model
@@ -260,11 +259,8 @@ def _map_map(ctx: FstContext, path: Path, deck: dict) -> None:
     header, _, rows = parse_table(sec.get("lines", []), file=file, section="LINE PROPERTIES")
     _unknown_columns(path, header, _MAP_LINE_COLS, rows, "LINE PROPERTIES", "MAP++ line")
     c_f = _index(header, "Flags")
-    failures = []
-    for j, (lineno, t) in enumerate(rows):
-        flags = _map_flags(t[c_f:]) if c_f is not None else []
-        copies = [j + 1 + k * n_base for k in range(n_rep + 1)]
-        for flag, arg in flags:
+    for lineno, t in rows:
+        for flag, arg in (_map_flags(t[c_f:]) if c_f is not None else []):
             src = Source(path, lineno, flag.upper())
             if flag in ("tension_fair", "tension_anch"):
                 continue                   # openfloat writes FAIRTEN<i>/ANCHTEN<i> of every line
@@ -272,11 +268,8 @@ def _map_map(ctx: FstContext, path: Path, deck: dict) -> None:
                 rec.drop(src, flag, f"MAP++ output {_MAP_OUTPUT_FLAGS[flag]}[i] has no openfloat channel "
                                     "(openfloat writes FAIRTEN<i> and ANCHTEN<i> of every line)", significant=False)
             elif flag == "damage_time":
-                tf = _number(arg)
-                if tf is None or tf < 0:
-                    raise UnsupportedInput(src, arg, "damage_time followed by a time >= 0 s",
-                                           message="bad MAP++ damage_time")
-                failures += [(lid, tf, src) for lid in copies]
+                rec.drop(src, arg, "MAP++ reads damage_time but never acts on it (no line failure in its "
+                                   "solution); for a line failure in openfloat add mooring.failures")
             elif flag in ("seg_size", "diagnostic"):
                 rec.drop(src, arg, "MAP++ line-profile drawing / solver diagnostics (openfloat: "
                                    "mooring.node_output_count)" if flag == "seg_size" else
@@ -289,8 +282,6 @@ def _map_map(ctx: FstContext, path: Path, deck: dict) -> None:
                                        message="MAP++ linear_spring is not supported")
             else:
                 rec.drop(src, flag, "not a MAP++ line flag openfloat knows (MAP++ warns and ignores it)")
-    for i, (lid, tf, src) in enumerate(sorted(failures, key=lambda f: f[0])):
-        rec.put(deck, f"mooring.failures[{i}]", {"line": lid, "time": tf}, src)
     # the reader run once: a bad file fails here with its line
     spec = read_map_input(path, depth=depth, rho=ctx.water_density, g=ctx.gravity)
     if n_rep:
@@ -442,6 +433,12 @@ def _map_moordyn(ctx: FstContext, path: Path, deck: dict) -> None:
             _put_nonnegative(rec, deck, "mooring.kbot", num, src, val)
         elif key in ("cbot", "cb"):
             _put_nonnegative(rec, deck, "mooring.cbot", num, src, val)
+        elif key == "tscheme":
+            scheme = val.lower()
+            if scheme not in ("rk2", "rk4"):
+                raise UnsupportedInput(src, val, "RK2 or RK4", message="MoorDyn time-integration scheme not "
+                                                                      "supported")
+            rec.put(deck, "mooring.scheme", scheme, src)
         elif key == "tmaxic":
             _put_nonnegative(rec, deck, "mooring.initial_settle", num, src, val)
             rec.note(f"{path.name}:{lineno}: TmaxIC {val} s -> mooring.initial_settle: openfloat starts the lines "

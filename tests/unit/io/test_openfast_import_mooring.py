@@ -153,13 +153,14 @@ def _map(tmp_path, flags="tension_fair", options="repeat 120 240"):
     return _synthetic(tmp_path, _MAP_ONE_LINE.format(flags=flags, options=options), kind="map", depth=320.0)
 
 
-def test_map_damage_time_becomes_a_failure_of_every_repeated_copy(tmp_path):
+def test_map_flags_without_counterpart_are_recorded(tmp_path):
+    """damage_time: MAP++ parses it but never acts on it (no failure, as in OpenFAST); H_FAIR: no channel."""
     ctx, deck, path = _map(tmp_path, flags="tension_fair damage_time 42.5 h_fair")
-    fails = deck["mooring"]["failures"]
-    assert fails == [{"line": 1, "time": 42.5}, {"line": 2, "time": 42.5}, {"line": 3, "time": 42.5}]
-    assert ctx.record.sources["mooring.failures[2]"] == Source(path, 13, "DAMAGE_TIME")
-    h = [d for d in ctx.record.dropped if d.source.key == "H_FAIR"]
-    assert len(h) == 1 and "no openfloat channel" in h[0].reason
+    assert "failures" not in deck["mooring"]
+    by_key = {d.source.key: d for d in ctx.record.dropped}
+    assert by_key["DAMAGE_TIME"].value == "42.5" and by_key["DAMAGE_TIME"].source == Source(path, 13, "DAMAGE_TIME")
+    assert "never acts on it" in by_key["DAMAGE_TIME"].reason and by_key["DAMAGE_TIME"].significant
+    assert "no openfloat channel" in by_key["H_FAIR"].reason and not by_key["H_FAIR"].significant
 
 
 def test_map_solver_options_are_recorded_with_their_reason(tmp_path):
@@ -177,8 +178,6 @@ def test_map_solver_options_are_recorded_with_their_reason(tmp_path):
     ("tension_fair omit_contact", "repeat 120 240", "OMIT_CONTACT"),
     ("linear_spring", "repeat 120 240", "LINEAR_SPRING"),
     ("tension_fair", "lm_model", "lm_model"),
-    ("tension_fair", "wave_kinematics", "wave_kinematics"),
-    ("tension_fair", "ref_position 0 0 -10", "ref_position"),
 ])
 def test_map_inputs_that_change_the_physics_are_refused(tmp_path, flags, options, key):
     with pytest.raises(UnsupportedInput) as e:
@@ -187,9 +186,11 @@ def test_map_inputs_that_change_the_physics_are_refused(tmp_path, flags, options
     assert e.value.expected
 
 
-def test_map_zero_ref_position_is_accepted(tmp_path):
-    ctx, deck, _ = _map(tmp_path, options="ref_position 0 0 0\nrepeat 120 240")
-    assert deck["mooring"]["model"] == "quasi_static" and not ctx.record.dropped
+def test_map_options_map_ignores_are_recorded_as_without_effect(tmp_path):
+    ctx, deck, _ = _map(tmp_path, options="ref_position 0 0 -10\nwave_kinematics\nrepeat 120 240")
+    by_key = {d.source.key: d for d in ctx.record.dropped}
+    assert deck["mooring"]["model"] == "quasi_static" and set(by_key) == {"ref_position", "wave_kinematics"}
+    assert not any(d.significant for d in by_key.values()) and by_key["ref_position"].value == "0 0 -10"
 
 
 # -------------------------------------------------------------------------------------------- MoorDyn
@@ -356,13 +357,13 @@ ID  LineType  AttachA   AttachB  UnstrLen  NumSegs  Outputs
 1     main       2         {end_b}     850.00      50        {outs}
 {after}---------------------- OPTIONS ---------------------------------------
 0.001    dtM       - time step to use in mooring integration (s)
------------------------- OUTPUTS --------------------------------------------
+{opts}------------------------ OUTPUTS --------------------------------------------
 FairTen1
 END
 ------------------------- need this line --------------------------------------
 """
 _V2 = dict(type_extra_head="", type_extra_unit="", type_extra="", ea="3.27E+09", bodies="", fair="Vessel",
-           end_b="1", outs="-", after="")
+           end_b="1", outs="-", after="", opts="")
 
 
 def _v2(tmp_path, **kw):
@@ -403,6 +404,35 @@ def test_moordyn_inputs_openfloat_does_not_model_are_refused_naming_the_line(tmp
     err = e.value
     assert err.key == key and err.line == line and err.file.endswith("moor.dat") and err.expected
     assert f"moor.dat:{line}" in str(err)
+
+
+@pytest.mark.parametrize("value, scheme", [("RK4", "rk4"), ("rk2", "rk2")])
+def test_moordyn_time_scheme(tmp_path, value, scheme):
+    ctx, deck, path = _v2(tmp_path, opts=f"{value}   tScheme   - integrator\n")
+    assert deck["mooring"]["scheme"] == scheme and ctx.record.sources["mooring.scheme"] == Source(path, 18, "tScheme")
+
+
+def test_moordyn_unsupported_time_scheme(tmp_path):
+    with pytest.raises(UnsupportedInput) as e:
+        _v2(tmp_path, opts="AB3   tScheme   - integrator\n")
+    assert e.value.key == "tScheme" and e.value.line == 18 and "RK2 or RK4" in e.value.expected
+
+
+@pytest.mark.parametrize("table", [
+    "FailID  Point  Line(s)  FailTime  FailTen\n(-)  (-)  (-)  (s)  (N)\n1  1  1  12.5  0\n",     # OpenFAST v5
+    "Point  Line(s)  FailTime  FailTen\n(-)  (-)  (s)  (N)\n1  1  12.5  0\n",                   # MoorDyn v2.0
+])
+def test_moordyn_failure_table_with_and_without_fail_id(tmp_path, table):
+    """OpenFAST v5's MoorDyn FAILURE rows start with FailID (MoorDyn.f90); MoorDyn v2.0's do not."""
+    from openfloat.io.moordyn_input import read_moordyn_input
+    from openfloat.modules.mooring.failure import FailureMonitor
+
+    ctx, deck, path = _v2(tmp_path, after="---------------------- FAILURE ----------------\n" + table)
+    spec = read_moordyn_input(path, depth=200.0)
+    assert spec.options["failures"] == [{"point": 1, "lines": [1], "time": 12.5, "tension": 0.0}]
+    (f,) = FailureMonitor.from_spec(spec).failures
+    assert (f.line, f.end, f.time, f.tension) == (0, "B", 12.5, None)    # point 1 is end B (the fairlead)
+    assert any("FAILURE table (1 events)" in n for n in ctx.record.notes)
 
 
 def test_moordyn_vortex_columns_at_zero_are_accepted(tmp_path):
