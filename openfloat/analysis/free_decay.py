@@ -5,7 +5,7 @@
 * diagnosis: the Hann-windowed, zero-padded amplitude spectrum of x - x_eq; the record is *not a
   single damped mode* when it has secondary peaks above ``min_peak_ratio`` of the dominant one
   (several modes, beating) with at least 1.5 cycles in the record, or content below 1.5 cycles per
-  record of the same order (drift);
+  record above 10 % of the dominant peak (drift);
 * single damped mode (method ``log_decrement``): period by zero crossings (median interval between
   up-crossings of the equilibrium, linear interpolation), damping by the logarithmic decrement of
   successive positive peaks, delta = ln(x_i / x_{i+1}), zeta = delta / sqrt(4 pi^2 + delta^2),
@@ -154,6 +154,8 @@ def bandpass_decrement(t, y, f0: float, half_width: float, *, n_cycles: int | No
     dt = t[1] - t[0]
     fs = 1.0 / dt
     lo, hi = max(f0 - half_width, 0.05 * f0), min(f0 + half_width, 0.45 * fs)
+    if not (np.isfinite(lo) and np.isfinite(hi) and 0.0 < lo < hi and half_width > 0):
+        return math.nan, math.nan
     sos = butter(4, [lo, hi], btype="band", fs=fs, output="sos")
     yf = sosfiltfilt(sos, y)
     trim = 1.5 / half_width
@@ -211,8 +213,11 @@ def decay_analysis(t: np.ndarray, x: np.ndarray, *, n_cycles: int = 5, min_peak_
     decaying = _decays(y)
     warnings = []
     secondary = peaks[1:]
-    has_drift = drift >= 0.5
+    has_drift = drift >= 0.1 and bool(peaks)
     single = not secondary and not has_drift
+    if not peaks:
+        warnings.append("fewer than 1.5 cycles of any oscillation in the record: period and damping from the few "
+                        "peaks there are (uncertain)")
     f0 = peaks[0][0] if peaks else fk
     if secondary:
         warnings.append("record is not a single damped mode: spectral peaks at "
@@ -225,7 +230,7 @@ def decay_analysis(t: np.ndarray, x: np.ndarray, *, n_cycles: int = 5, min_peak_
     period, zeta = (period_zc if np.isfinite(period_zc) else period_fft), zeta_peaks
     if single and np.isfinite(zeta) and (zeta > 0 or not decaying):
         quality = _single_mode_quality(t, x, period, zeta)
-    if not single or not np.isfinite(quality) or quality < min_fit_quality or (zeta <= 0 and decaying):
+    if peaks and (not single or not np.isfinite(quality) or quality < min_fit_quality or (zeta <= 0 and decaying)):
         if single and np.isfinite(zeta_peaks) and zeta_peaks <= 0 and decaying:
             warnings.append(f"the peaks' log decrement gives zeta = {zeta_peaks:.3g} for a decaying record: "
                             "least-squares fit used instead")

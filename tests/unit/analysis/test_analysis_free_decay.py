@@ -106,3 +106,16 @@ def test_fit_reports_negative_damping_of_growing_component():
     assert fit.success and fit.r_squared > 0.999999
     assert fit.components[0].damping_ratio == pytest.approx(0.01, rel=1e-4)
     assert fit.components[1].damping_ratio == pytest.approx(-0.002, rel=1e-3)
+
+
+def test_exponential_drift_and_too_short_record():
+    """A slow non-oscillatory decay under the mode (an overdamped DOF) is flagged as drift and fitted;
+    a record with fewer than 1.5 cycles is analysed with a warning instead of failing."""
+    t = np.arange(0.0, 30.0, 0.05)
+    x = np.exp(-0.05 * t) * np.cos(t) + 0.3 * np.exp(-0.02 * t)
+    r = decay_analysis(t, x)
+    assert any("drifts" in w for w in r.warnings) and r.method == "least_squares"
+    assert r.period_s == pytest.approx(2 * math.pi, rel=1e-3)
+    assert r.damping_ratio == pytest.approx(0.05 / math.hypot(1.0, 0.05), rel=0.02)
+    short = decay_analysis(t[:120], x[:120])           # 6 s: less than one period
+    assert any("fewer than 1.5 cycles" in w for w in short.warnings)
