@@ -10,7 +10,8 @@ PCMode 5 + VSContrl 5 (Bladed DLL)           servo.model discon: DLL_FileName ->
                                              DLL_ProcName -> proc_name, DLL_DT (or DT) -> dt,
                                              Ptch_Cntrl -> individual_pitch
 PCMode 0 + VSContrl 1 (simple VS)            servo.model simple, law variable_speed: VS_RtGnSp,
-                                             VS_RtTq, VS_Rgn2K, VS_SlPc (pitch held at BlPitch)
+                                             VS_RtTq, VS_Rgn2K, VS_SlPc (pitch held at BlPitch;
+                                             ideal actuator: ServoDyn's command is the pitch)
 PCMode 0 + VSContrl 0 + GenModel 1           servo.model simple, law induction: SIG_SySp, SIG_SlPc,
                                              SIG_RtTq, SIG_PORt (pitch held at BlPitch)
 GenEff (%)                                   servo.generator.efficiency
@@ -248,6 +249,8 @@ def _map_simple(ctx: FstContext, sd: ModuleFile, deck: dict, vs: int) -> None:
         for key, dk in (("SIG_SySp", "sync_speed"), ("SIG_SlPc", "slip_percent"), ("SIG_RtTq", "rated_torque"),
                         ("SIG_PORt", "pullout_ratio")):
             rec.put(deck, f"servo.simple.{dk}", sd.get(key), sd.src(key))
+    # PCMode 0: ServoDyn's pitch command (held, or a manoeuvre's ramp) is ElastoDyn's pitch: no actuator
+    rec.put(deck, "servo.pitch_actuator.order", 0, sd.src("PCMode"))
     dt = _num(sd, "DT")
     if dt is not None:
         rec.drop(sd.src("DT"), dt, "ServoDyn evaluates the simple torque law at every glue step; openfloat "
@@ -392,6 +395,8 @@ def _map_pitch_manoeuvre(ctx: FstContext, sd: ModuleFile, deck: dict) -> None:
     rec.put(deck, "servo.modes.shutdown_time", t0, sd.src(f"TPitManS({k})"))
     rec.put(deck, "servo.modes.shutdown_kind", "normal", sd.src(f"TPitManS({k})"))
     rec.put(deck, "servo.modes.normal_pitch_rate", rate, sd.src(f"PitManRat({k})"))
+    if deck.get("servo", {}).get("model") == "simple":    # the ideal actuator must not limit the ramp
+        rec.put(deck, "servo.pitch_actuator.max_rate", rate, sd.src(f"PitManRat({k})"))
     rec.put(deck, "servo.modes.feather_pitch", final, sd.src(f"BlPitchF({k})"))
     # the override manoeuvre leaves the generator on line: its disconnection is pushed past the end
     rec.put(deck, "servo.modes.normal_gen_off_delay", float(ctx.t_max) if ctx.t_max > 0 else 1e9,

@@ -93,3 +93,46 @@ def test_simple_model_closed_loop_settles_where_the_law_balances_the_aero_torque
     assert r.channel("RotSpeed")[-1] == pytest.approx(omega_eq / RPM, rel=1e-4)
     assert r.channel("GenTq")[-1] * 1e3 == pytest.approx(q / N, rel=1e-4)
     np.testing.assert_allclose(r.channel("BldPitch1"), 3.0, atol=1e-12)
+
+
+def test_imported_pitch_manoeuvre_and_generator_stop_behave_as_servodyn(harness, tmp_path):
+    """A ServoDyn file with the simple VS law, a pitch manoeuvre (TPitManS 2 s, PitManRat 2 deg/s to
+    BlPitchF 90 deg) and TimGenOf 4 s, imported and run on the harness: the pitch holds ElastoDyn's
+    BlPitch until 2 s, then ramps linearly at 2 deg/s (ServoDyn's override manoeuvre); the torque law
+    keeps acting through the manoeuvre and the generator is off for good from 4 s."""
+    import yaml
+
+    from openfloat.io.openfast_deck.context import FstContext, ModuleFile
+    from openfloat.io.openfast_deck.servodyn import map_servodyn
+    from openfloat.simulation import run
+
+    (tmp_path / "ed.dat").write_text("--- ElastoDyn ---\nsynthetic\n3  NumBl  - blades\n2.5  BlPitch(1)  - deg\n"
+                                     "2.5  BlPitch(2)  - deg\n2.5  BlPitch(3)  - deg\n97  GBRatio  - ratio\n")
+    (tmp_path / "case.fst").write_text('--- OpenFAST ---\nsynthetic\n6  TMax  - s\n"ed.dat"  EDFile  - ED file\n')
+    lines = ["--- SERVODYN ---", "synthetic", '"default"  DT  - s', "0  PCMode  - none", "0  TPCOn  - s"]
+    lines += [f"2.0  TPitManS({k})  - s" for k in (1, 2, 3)] + [f"2  PitManRat({k})  - deg/s" for k in (1, 2, 3)]
+    lines += [f"90  BlPitchF({k})  - deg" for k in (1, 2, 3)]
+    lines += ["1  VSContrl  - simple VS", "94.4  GenEff  - %", "True  GenTiStr  - flag", "True  GenTiStp  - flag",
+              "0  TimGenOn  - s", "4.0  TimGenOf  - s", f"{RT_SPD}  VS_RtGnSp  - rpm", f"{RT_TQ}  VS_RtTq  - N-m",
+              f"{K_RPM}  VS_Rgn2K  - N-m/rpm^2", f"{SLIP}  VS_SlPc  - %", "0  HSSBrMode  - none", "0  YCMode  - none"]
+    (tmp_path / "sd.dat").write_text("\n".join(lines) + "\n")
+    ctx = FstContext(fst=ModuleFile.read(tmp_path / "case.fst", "OpenFAST"))
+    ctx.t_max, ctx.dt = 6.0, 0.0125
+    deck: dict = {}
+    map_servodyn(ctx, ModuleFile.read(tmp_path / "sd.dat", "ServoDyn"), deck)
+    q = 2.0e6
+    path = write_deck(tmp_path, structure={"rotor_speed": 9.3, "idle_torque": q, "inertia": 2.0e5, "yaw_rate": 0.0},
+                      servo=deck["servo"], t_max=6.0)
+    r = run(path)
+    assert r.diverged is None
+    t, pitch, tq = r.time, r.channel("BldPitch1"), r.channel("GenTq")
+    expected = np.where(t < 2.0, 2.5, 2.5 + 2.0 * (t - 2.0))
+    # ideal actuator (PCMode 0: the command is the pitch), the ramp sampled at the controller dt: at
+    # most one sample (2 deg/s x 0.0125 s) behind ServoDyn's continuous ramp
+    assert deck["servo"]["pitch_actuator"]["order"] == 0
+    np.testing.assert_allclose(pitch[t <= 2.0], 2.5, atol=1e-9)
+    lag = expected - pitch
+    assert np.all(lag > -1e-9) and np.all(lag <= 2.0 * 0.0125 + 1e-9)
+    assert np.all(tq[(t > 2.0) & (t < 3.95)] > 0)           # torque law on during the manoeuvre
+    np.testing.assert_allclose(tq[t > 4.05], 0.0, atol=0.0)  # generator off for good at TimGenOf
+    assert yaml.safe_dump(deck["servo"])                     # plain YAML-level values
