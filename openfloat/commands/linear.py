@@ -1,6 +1,7 @@
 """``openfloat linearize`` and ``openfloat rao``: linearised modes and frequency-domain responses.
 
-    openfloat linearize DECK [--thrust N --hub-height M] [--json] [--campbell FIG --thrust-sweep T1,T2,..]
+    openfloat linearize DECK [--thrust N --hub-height M] [--added-mass frequency|infinite] [--json]
+                             [--campbell FIG --thrust-sweep T1,T2,..]
     openfloat rao DECK [--heading DEG] [--hs M (--tp S | --t1 S) --spectrum jonswap|pm|issc]
                        [--thrust N --hub-height M] [--point X Y Z] [--json] [--plot FIG]
 
@@ -12,6 +13,9 @@ rotor aerodynamic damping from the aero module, MBC over N azimuths); ``--campbe
 ``--wind`` (the rotor is not reduced to the 6 platform DOFs of the frequency-domain model): give
 the mean rotor thrust with ``--thrust`` (N, a horizontal force at ``--hub-height`` m above MSL, along
 +x).
+``--added-mass frequency`` (default): modes with A(w_n), B(w_n) iterated at each mode's own frequency
+(openfloat.analysis.wet_modes; rigid or elastic structure) when the deck has frequency-dependent
+radiation; ``infinite``: the state-space modes with the infinite-frequency added mass (labelled A_inf).
 Also runnable as ``python -m openfloat.commands.linear linearize DECK ...``.
 """
 
