@@ -116,16 +116,21 @@ def _get(tokens, i, *, file, line, key, default=None, number=True):
 
 
 def parse_attachment(word: str, *, file, line):
-    """MoorDyn/MAP attachment word -> (kind, body index)."""
+    """MoorDyn/MAP attachment word -> (kind, body index). As MoorDyn (MoorDyn.f90 reads the letters
+    before any number): Fixed/Fix/Anchor; Vessel/Ves/Coupled/Cpld[Pin] (the platform, a number after
+    it is ignored); Turbine<n>/T<n> and Body<n> (body n); Free/Point/P/Connect (MAP++: connect)."""
     w = word.lower()
     if w in ("fixed", "fix", "anchor"):
         return "fixed", 0
-    if w in ("vessel", "coupled", "cpldpin", "vessel_pinned", "body", "turbine"):
+    if w in ("vessel", "ves", "coupled", "cpld", "cpldpin", "vessel_pinned", "body", "turbine"):
         return "body", 0
-    m = re.fullmatch(r"(body|turbine|vessel)(\d+)(pinned)?", w)
+    m = re.fullmatch(r"(vessel|ves|coupled|cpld)(\d+)(pinned)?", w)
+    if m:
+        return "body", 0
+    m = re.fullmatch(r"(body|turbine|t)(\d+)(pinned)?", w)
     if m:
         return "body", int(m.group(2)) - 1
-    if w in ("free", "connect", "connection", "point", "con"):
+    if w in ("free", "connect", "connection", "point", "p", "con"):
         return "free", 0
     raise DeckError("unknown point attachment", file=file, line=line, key="Attachment", value=word,
                     expected="Fixed, Vessel/Coupled, Body<n>, Free/Connect")
@@ -177,9 +182,10 @@ def _read_types(rows, *, file):
 
 
 def _point_value(tok, *, depth, file, line, key):
-    """A coordinate: number, 'depth' (MAP: -depth) or '#guess' (MAP: solved, with optional guess)."""
+    """A coordinate: number, 'depth' (MAP: -depth), 'seabed'/'ground'/'floor' (MoorDyn: -depth) or '#guess'
+    (MAP: solved, with optional guess)."""
     low = tok.lower()
-    if low == "depth":
+    if low == "depth" or any(k in low for k in ("seabed", "ground", "floor")):   # MAP++ / MoorDyn keywords
         if depth is None:
             raise DeckError("'depth' used but the water depth is unknown; pass depth=", file=file, line=line,
                             key=key, value=tok)

@@ -387,13 +387,13 @@ def _map_moordyn(ctx: FstContext, path: Path, deck: dict) -> None:
     c_at = _index(header, "Attachment", "Type")
     for lineno, t in rows:
         word = t[c_at] if c_at is not None and c_at < len(t) else ""
-        m = re.fullmatch(r"(body|turbine|vessel)(\d+)(pinned)?", word.lower())
+        m = re.fullmatch(r"(body|turbine|t)(\d+)(pinned)?", word.lower())
         if m and (m.group(1) == "body" or int(m.group(2)) != 1):
             raise UnsupportedInput(Source(path, lineno, "POINTS Attachment"), word,
-                                   "Fixed, Free, or Vessel/Coupled (the platform of this turbine)",
+                                   "Fixed, Free, or Vessel/Coupled/Turbine1 (the platform of this turbine)",
                                    message=f"point {t[0]} is attached to {word}: "
                                            + ("MoorDyn bodies are not supported" if m.group(1) == "body"
-                                              else "a second turbine is not supported"))
+                                              else "a second turbine (FAST.Farm) is not supported"))
     # lines: ends on rods, line output files
     header, _, rows = parse_table(sec.get("lines", []), file=file, section="LINES")
     _unknown_columns(path, header, _MD_LINE_COLS, rows, "LINES", "MoorDyn line")

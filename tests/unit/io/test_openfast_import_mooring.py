@@ -350,7 +350,7 @@ main  0.333  685.00  {ea}  -1.0      0    2.0   0.82  0.4    0.27  {type_extra}
 ID   Attachment  X         Y       Z       M    V    CdA   CA
 (-)  (-)      (m)       (m)     (m)    (kg) (m^3) (m^2) (-)
 1   {fair}  -58.000    0.000 -14.000     0    0    0    0
-2   Fixed  -837.600    0.000 -200.000    0    0    0    0
+2   Fixed  -837.600    0.000 {anchor_z}    0    0    0    0
 ---------------------- LINES --------------------------------------
 ID  LineType  AttachA   AttachB  UnstrLen  NumSegs  Outputs
 (-)   (-)       (-)       (-)      (m)       (-)      (-)
@@ -363,7 +363,7 @@ END
 ------------------------- need this line --------------------------------------
 """
 _V2 = dict(type_extra_head="", type_extra_unit="", type_extra="", ea="3.27E+09", bodies="", fair="Vessel",
-           end_b="1", outs="-", after="", opts="")
+           end_b="1", outs="-", after="", opts="", anchor_z="-200.000")
 
 
 def _v2(tmp_path, **kw):
@@ -404,6 +404,26 @@ def test_moordyn_inputs_openfloat_does_not_model_are_refused_naming_the_line(tmp
     err = e.value
     assert err.key == key and err.line == line and err.file.endswith("moor.dat") and err.expected
     assert f"moor.dat:{line}" in str(err)
+
+
+@pytest.mark.parametrize("word, kind", [("Vessel", "body"), ("Ves", "body"), ("Vessel2", "body"), ("Cpld", "body"),
+                                        ("Coupled", "body"), ("Turbine1", "body"), ("T1", "body"),
+                                        ("Free", "free"), ("P", "free"), ("Point", "free")])
+def test_moordyn_attachment_words_as_moordyn_reads_them(tmp_path, word, kind):
+    """MoorDyn.f90 reads the letters before a number: Vessel2 is the platform, T1 turbine 1 (this one)."""
+    from openfloat.io.moordyn_input import read_moordyn_input
+
+    _, _, path = _v2(tmp_path, fair=word)
+    p = read_moordyn_input(path, depth=200.0).points[0]
+    assert (p.kind, p.body) == (kind, 0)
+
+
+@pytest.mark.parametrize("z", ["seabed", "SEABED", "ground", "floor"])
+def test_moordyn_anchor_on_the_seabed_keyword(tmp_path, z):
+    from openfloat.io.moordyn_input import read_moordyn_input
+
+    _, _, path = _v2(tmp_path, anchor_z=z)
+    assert read_moordyn_input(path, depth=200.0).points[1].position[2] == -200.0
 
 
 @pytest.mark.parametrize("value, scheme", [("RK4", "rk4"), ("rk2", "rk2")])
