@@ -259,7 +259,7 @@ class Simulation:
                                 line=self.deck.lines.get("outputs.channels"), value=missing[0],
                                 expected="a channel the modules provide")
             renamed = {k.lower(): v for k, v in (outputs.get("names") or {}).items()}
-            self.unavailable = [c if c.lower() not in renamed else f"{renamed[c.lower()]} ({c})" for c in missing]
+            self.unavailable = [renamed.get(c.lower(), c) for c in missing]    # as the deck asked for them
             self._select = np.array([0] + [i for i in found if i is not None], dtype=int)
         else:
             self._select = np.arange(len(names))

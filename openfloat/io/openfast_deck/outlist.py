@@ -29,7 +29,8 @@ from .context import FstContext, ModuleFile
 from .record import Source
 
 OUTPUT_ORDER = ("InflowWind", "ElastoDyn", "BeamDyn", "AeroDyn", "ServoDyn", "SeaState", "HydroDyn",
-                "SubDyn", "ExtPtfm", "MAP", "MoorDyn", "FEAMooring", "OrcaFlex", "IceFloe", "IceDyn")
+                "SubDyn", "ExtPtfm", "Mooring", "MAP", "MoorDyn", "FEAMooring", "OrcaFlex", "IceFloe", "IceDyn")
+_MOORING = ("Mooring", "MAP", "MoorDyn", "FEAMooring")
 
 _START_KEYS = {"outlist", "ssoutlist", "outlist_nodal"}
 _START_TITLES = {"OUTPUT CHANNELS"}          # HydroDyn, SeaState
@@ -95,13 +96,23 @@ def _nodal_start(mf: ModuleFile) -> int | None:
     return mf.keys.line_of("BldNd_BladesOut")
 
 
-def read_outlist(mf: ModuleFile) -> list[tuple[str, Source]]:
-    """The names of the main OutList of an OpenFAST module file, in order (empty if none)."""
+class OutList(list):
+    """[(name, Source)] of a main OutList; ``nodal`` holds the file's blade-node list (kept apart),
+    which :func:`map_outputs` maps too unless it is passed as its own ``"<label> nodal"`` entry."""
+
+    def __init__(self, items=(), nodal=()):
+        super().__init__(items)
+        self.nodal = list(nodal)
+
+
+def read_outlist(mf: ModuleFile) -> OutList:
+    """The names of the main OutList of an OpenFAST module file, in order (empty if none); the
+    blade-node list rides along as ``.nodal`` (see :func:`read_nodal_outlist`)."""
     nodal = _nodal_start(mf)
     for start, names in _blocks(mf):
         if nodal is None or start < nodal:
-            return names
-    return []
+            return OutList(names, read_nodal_outlist(mf))
+    return OutList([], read_nodal_outlist(mf))
 
 
 def read_nodal_outlist(mf: ModuleFile) -> list[tuple[str, Source]]:
@@ -115,15 +126,69 @@ def read_nodal_outlist(mf: ModuleFile) -> list[tuple[str, Source]]:
     return []
 
 
+# MAP++ line flags that add output channels, in the order MAP++ appends them per line (mapinit.c
+# set_output_list), with the channel alias MAP++ writes (``<alias>[<line>]``)
+_MAP_OUTPUT_FLAGS = (("gx_a_pos", None), ("gy_a_pos", None), ("gz_a_pos", None), ("gx_pos", None),
+                     ("gy_pos", None), ("gz_pos", None), ("h_fair", "H"), ("v_fair", "V"), ("h_anch", "H_a"),
+                     ("v_anch", "V_a"), ("gx_force", "Fx"), ("gy_force", "Fy"), ("gz_force", "Fz"),
+                     ("tension_fair", "T"), ("tension_anch", "T_a"), ("lay_length", "Lb"),
+                     ("x_excursion", "l"), ("z_excursion", "h"), ("azimuth", "psi"), ("altitude", "alpha"),
+                     ("altitude_anch", "alpha_a"))
+_MAP_VALUE_FLAGS = ("seg_size", "damage_time")          # flags followed by a value
+
+
+def read_mooring_outlist(mf: ModuleFile | Path) -> list[tuple[str, Source]]:
+    """Output channels of a MAP++ or MoorDyn file, in the order the module writes them.
+
+    MAP++ (a ``LINE DICTIONARY`` section): per line, including the copies of ``repeat``, the
+    channels its Flags ask for, ``T[i]`` (tension_fair), ``T_a[i]`` (tension_anch), ...; flags with
+    no channel name known here are returned as ``<flag>[i]``. MoorDyn: the OUTPUTS list.
+    """
+    from openfloat.io.moordyn_input import parse_table, split_sections
+
+    if not isinstance(mf, ModuleFile):
+        mf = ModuleFile.read(Path(mf), "Mooring")
+    sec = split_sections(mf.path)
+    if "line_types" not in sec or not any("DICTIONARY" in line.upper() for line in mf.keys.lines):
+        return [(tok, Source(mf.path, ln, "OUTPUTS")) for ln, toks in sec.get("outputs", [])
+                for tok in toks if tok.upper() != "END"]
+    _, _, rows = parse_table(sec.get("lines", []), file=str(mf.path), section="lines")
+    n_copies = 1
+    for _, toks in sec.get("options", []):
+        if toks and toks[0].lower() == "repeat":
+            n_copies += len(toks) - 1
+    per_line = []
+    for ln, toks in rows:
+        flags, skip = set(), False
+        for tok in toks[5:]:
+            if skip:
+                skip = False
+                continue
+            word = tok.lower()
+            skip = word in _MAP_VALUE_FLAGS
+            flags.add(word)
+        per_line.append((ln, flags))
+    out = []
+    n = len(per_line)
+    for copy in range(n_copies):
+        for k, (ln, flags) in enumerate(per_line):
+            line_no = copy * n + k + 1
+            for flag, alias in _MAP_OUTPUT_FLAGS:
+                if flag in flags:
+                    out.append((f"{alias or flag}[{line_no}]", Source(mf.path, ln, "Flags")))
+    return out
+
+
 # ---- mapping -----------------------------------------------------------------------------------
 def _openfloat_channel_names() -> dict[str, str]:
     """Lower-case name -> name of the channels openfloat modules declare statically (light imports)."""
     from openfloat.modules.aero.channels import ROTOR_CHANNELS
     from openfloat.modules.inflow.channels import INFLOW_CHANNELS
     from openfloat.modules.servo.channels import servo_channels
-    from openfloat.modules.structure.elastic_channels import ALL_CHANNELS
+    from openfloat.modules.structure.elastic_channels import channel_specs
 
-    specs = list(ROTOR_CHANNELS) + list(INFLOW_CHANNELS) + list(ALL_CHANNELS)
+    gages = tuple((k, g) for k in (1, 2, 3) for g in range(1, 10))      # ElastoDyn: up to 9 blade gages
+    specs = list(ROTOR_CHANNELS) + list(INFLOW_CHANNELS) + list(channel_specs(3, gages))
     specs += servo_channels(3, baseline=True, speed_channels=True) + servo_channels(3, baseline=False,
                                                                                    speed_channels=False)
     return {c.name.lower(): c.name for c in specs}
@@ -176,9 +241,9 @@ def _time_options(ctx: FstContext, deck: dict) -> None:
             rec.substitute(f"OutFileFmt {fmt}: writing the text .out instead of the binary .outb "
                            "(openfast_io's FASTOutputFile reads both)")
     if fst.has("TabDelim") and fst.get("TabDelim", bool) is False:
-        rec.drop(fst.src("TabDelim"), False, "openfloat's .out is always tab-delimited")
+        rec.drop(fst.src("TabDelim"), False, "openfloat's .out is always tab-delimited", significant=False)
     if fst.has("OutFmt"):
-        rec.drop(fst.src("OutFmt"), fst.raw("OutFmt"), "openfloat writes every value as %.7E")
+        rec.drop(fst.src("OutFmt"), fst.raw("OutFmt"), "openfloat writes every value as %.7E", significant=False)
 
 
 def _out_switch(path: Path, label: str) -> tuple[int, Source] | None:
@@ -253,6 +318,11 @@ def map_outputs(ctx: FstContext, outlists: list[tuple[str, list[tuple[str, Sourc
             rec.put(deck, f"outputs.names.{ours}", written, src)
             names[ours] = written
 
+    outlists = list(outlists)
+    given = {label for label, _ in outlists}
+    for label, items in list(outlists):
+        if not label.endswith(" nodal") and f"{label} nodal" not in given and getattr(items, "nodal", None):
+            outlists.append((f"{label} nodal", items.nodal))
     for label, items in sorted(outlists, key=rank):
         if not items:
             continue
@@ -266,6 +336,9 @@ def map_outputs(ctx: FstContext, outlists: list[tuple[str, list[tuple[str, Sourc
             continue
         if nodal:
             _map_nodal(ctx, base, items, aero, node_channels, add)
+            continue
+        if base in _MOORING:
+            _map_mooring(ctx, base, items, add)
             continue
         ad_nodes = None
         for written, src in items:
@@ -301,6 +374,20 @@ def map_outputs(ctx: FstContext, outlists: list[tuple[str, list[tuple[str, Sourc
     rec.put(deck, "outputs.unavailable", "warn", Source(ctx.fst.path, None, "OutList"))
 
 
+def _map_mooring(ctx, base, items, add) -> None:
+    """MAP++/MoorDyn names -> FAIRTEN<i>, ANCHTEN<i>, L<i>N<j>p<x|y|z> (mooring.py's table); the
+    others have no openfloat channel and are dropped with the reason."""
+    from openfloat.io.openfast_deck import mooring
+
+    for written, src in items:
+        ours = mooring.openfloat_channel(written)
+        if ours is None:
+            ctx.record.drop(src, written, f"{base} output with no openfloat channel (openfloat's mooring writes "
+                                          "FAIRTEN<i>, ANCHTEN<i> [N] and L<i>N<j>px/py/pz [m])")
+            continue
+        add(ours, written, src)
+
+
 def _map_nodal(ctx, base, items, aero, node_channels, add) -> None:
     """AeroDyn blade-node list -> AB<b>N<nnn><q> for BldNd_BladesOut blades, every node; ElastoDyn and
     BeamDyn node lists (no openfloat counterpart) are dropped."""
@@ -314,7 +401,8 @@ def _map_nodal(ctx, base, items, aero, node_channels, add) -> None:
     which = mf.raw("BldNd_BlOutNd")
     _, n_nodes = _aero_blade_nodes(mf.path)
     if which is not None and str(which).lower() != "all":
-        rec.drop(mf.src("BldNd_BlOutNd"), which, "only 'All' is defined by OpenFAST; every node is written")
+        rec.drop(mf.src("BldNd_BlOutNd"), which, "only 'All' is defined by OpenFAST; every node is written",
+                 significant=False)
     for written, src in items:
         q = _node_quantity(written)
         if q is None or n_nodes is None:
@@ -329,4 +417,4 @@ def _map_nodal(ctx, base, items, aero, node_channels, add) -> None:
                 add(name, f"AB{b}N{j:03d}{written}", src)
 
 
-__all__ = ["OUTPUT_ORDER", "map_outputs", "read_nodal_outlist", "read_outlist"]
+__all__ = ["OUTPUT_ORDER", "OutList", "map_outputs", "read_mooring_outlist", "read_nodal_outlist", "read_outlist"]

@@ -19,7 +19,8 @@ from openfloat.core.errors import DataFileError, DeckError
 from openfloat.core.paths import reference_root
 from openfloat.io.openfast_deck.channel_names import ALIASES, openfloat_name
 from openfloat.io.openfast_deck.context import FstContext, ModuleFile
-from openfloat.io.openfast_deck.outlist import OUTPUT_ORDER, map_outputs, read_nodal_outlist, read_outlist
+from openfloat.io.openfast_deck.outlist import (OUTPUT_ORDER, map_outputs, read_mooring_outlist, read_nodal_outlist,
+                                                read_outlist)
 from openfloat.io.rosco_data import rosco_test_cases_dir
 
 FILE_KEYS = {"InflowFile": "InflowWind", "EDFile": "ElastoDyn", "AeroFile": "AeroDyn", "ServoFile": "ServoDyn",
@@ -65,8 +66,14 @@ def _module_files(fst_path: Path) -> list[ModuleFile]:
 def _outlists(fst_path: Path):
     lists = []
     for mf in _module_files(fst_path):
+        if mf.label == "MoorDyn":
+            continue
         lists.append((mf.label, read_outlist(mf)))
         lists.append((mf.label + " nodal", read_nodal_outlist(mf)))
+    fst = ModuleFile.read(fst_path, "fst")
+    moor = fst.path_of("MooringFile") if fst.has("MooringFile") else None
+    if moor is not None and moor.is_file():
+        lists.append(("Mooring", read_mooring_outlist(moor)))
     return lists
 
 
@@ -131,6 +138,31 @@ def test_v3_deck_outlists_read_by_keys():
         assert names and all(re.match(r"^[A-Za-z_][\w\[\]]*$", n) for n in names), mf.path.name
         end = next(i for i, line in enumerate(mf.keys.lines) if line.strip()[:3].upper() == "END")
         assert all(src.line <= end for _, src in read_outlist(mf))
+
+
+def test_map_flags_give_map_channels_per_line_and_repeat():
+    """MIT/NREL TLP MAP++ file: one line, flags tension_anch tension_fair, repeated 7 times -> 8 lines,
+    each T[i] then T_a[i] (MAP++'s order, not the flags' order)."""
+    mf = ModuleFile.read(DECKS["mit_tlp"]().parent / "NRELOffshrBsline5MW_MIT_NREL_TLP_MAP.dat", "MAP")
+    names = [n for n, _ in read_mooring_outlist(mf)]
+    assert names == [f"{a}[{i}]" for i in range(1, 9) for a in ("T", "T_a")]
+
+
+def test_moordyn_outputs_match_openfast_io(openfast_io_reading):
+    read, _ = openfast_io_reading
+    theirs = read("iea15_umaine")
+    if theirs is None:
+        pytest.skip("openfast_io cannot read this deck")
+    fst = DECKS["iea15_umaine"]()
+    moor = ModuleFile.read(fst, "fst").path_of("MooringFile")
+    ours = [n for n, _ in read_mooring_outlist(moor)]
+    assert set(ours) == {n for n, v in theirs["MoorDyn"].items() if v is True}
+    ctx = _ctx(fst)
+    deck: dict = {}
+    map_outputs(ctx, [("Mooring", read_mooring_outlist(moor))], deck)
+    assert deck["outputs"]["channels"][:2] == ["FAIRTEN1", "FAIRTEN2"]
+    assert deck["outputs"]["names"]["FAIRTEN1"] == "FairTen1"
+    assert any(d.value == "Con1fx" and "no openfloat channel" in d.reason for d in ctx.record.dropped)
 
 
 def test_nodal_lists_are_kept_apart():
@@ -221,7 +253,7 @@ def test_channel_order_follows_openfast_out_header():
     map_outputs(ctx, list(reversed(_outlists(fst))), deck)      # order of the argument does not matter
     o = deck["outputs"]
     written = [o.get("names", {}).get(c, c) for c in o["channels"]]
-    expected = [h for h in header[1:] if not h.startswith("T[")]  # MAP++ line flags: mooring importer
+    expected = header[1:]                                             # incl. MAP++'s T[i] (line flags)
     pos = [written.index(h) for h in expected]
     assert pos == sorted(pos)
     assert OUTPUT_ORDER.index("InflowWind") < OUTPUT_ORDER.index("ElastoDyn")
@@ -389,7 +421,9 @@ def test_imported_outlist_run_matches_openfast_header(tmp_path):
     names, units = list(of.info["attribute_names"]), list(of.info["attribute_units"])
     assert names == res.names and "RtFldCp" in names and "RtAeroCp" not in names
     missing = set(res.summary["unavailable_channels"])
-    assert "YawBrMyp" in missing and not missing & set(names)
+    o = imported["outputs"]
+    asked = {o.get("names", {}).get(c, c) for c in o["channels"]}
+    assert missing == asked - set(names) and missing          # RtArea, RtSpeed, ... have no channel
     expected = [n for n in ref_names if n not in missing]
     assert len(expected) >= len(ref_names) - 2
     pos = [names.index(n) for n in expected]
