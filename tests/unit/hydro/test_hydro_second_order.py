@@ -334,3 +334,37 @@ def test_plan_maps_old_keys_and_rejects_conflicts_and_unused_keys():
         assert ei.value.key.startswith("hydro.second_order.")
     with pytest.raises(DeckError, match="no effect"):
         plan({"drift": {"method": "newman"}, "second_order": {"newman_form": "arithmetic"}})
+
+
+def test_against_raft_frequency_domain_second_order_loads():
+    """RAFT (openraft, an independent library) on the same .12d and JONSWAP spectrum: its QTF reader, its
+    mean drift (2 sum S Q(w, w) dw) and its difference-frequency force amplitudes 4 sqrt(sum S S' |Q|^2) dw
+    (Pinkster 1980) vs our reader, mean and the variance of our slow-drift series over random phases."""
+    rf = pytest.importorskip("raft.raft_fowt", reason="openraft not installed (pip install openraft)")
+    import types
+
+    from openfloat.io.wamit_qtf import read_wamit_qtf
+    from openfloat.modules.hydro.spectra import jonswap
+
+    root = _iea15_root()
+    fake = types.SimpleNamespace(rho_water=RHO, g=G, nDOF=6, outFolderQTF=None)
+    rf.FOWT.readQTF(fake, root + ".12d", ULEN=1)
+    q = read_wamit_qtf(root + ".12d", rho=RHO, g=G)
+    np.testing.assert_array_equal(fake.qtf[:, :, 0, :], q.values[:, :, 0, 0, :])
+    dw = 2 * np.pi / 3600.0
+    w = dw * np.arange(1, int(2.4 / dw) + 1)
+    w = w[w >= 0.26]                     # inside the table (RAFT: zero outside, ours: ramp below)
+    S = jonswap(w, 6.0, 10.0)
+    fake.w, fake.nw, fake.dw = w, w.size, dw
+    f_mean, f = rf.FOWT.calcHydroForce_2ndOrd(fake, 0.0, S)
+    var_raft = (np.abs(f) ** 2).sum(axis=1) / 2
+    var = []
+    for seed in range(8):
+        ph = np.random.default_rng(seed).uniform(-np.pi, np.pi, w.size)
+        L = SecondOrderLoads.from_components(omega=w, amplitude=np.sqrt(2 * S * dw), phase=ph, heading=0.0,
+                                             wavenumber=w ** 2 / G, dt=0.25, t_max=3600.0,
+                                             diff=(q.omega, q.headings, q.values))
+        np.testing.assert_allclose(L.mean[[0, 2, 4]], f_mean[[0, 2, 4]], rtol=1e-12)
+        var.append(((L.series - L.mean) ** 2).mean(axis=0))
+    ratio = np.mean(var, axis=0)[[0, 2, 4]] / var_raft[[0, 2, 4]]
+    assert np.all(np.abs(ratio - 1) < 0.1), ratio          # 8 seeds: measured 0.99, 1.02, 0.99
