@@ -61,8 +61,9 @@ def wet_modes(M0, K, D, hydro, *, J=None, enabled=None, labels=None, tol: float 
 
     M0, K, D (n, n); hydro: :class:`openfloat.analysis.frequency_domain.HydroCoefficients`
     (``added_mass(w)``, ``damping(w)``, ``A_inf``); J (6, n) (default identity, n = 6);
-    enabled (n,) bool; labels (n,) DOF names. Sorted by frequency. Non-oscillatory eigenvalues
-    and zeros are skipped (they have no frequency to iterate on).
+    enabled (n,) bool; labels (n,) DOF names. Sorted by frequency. Non-oscillatory eigenvalues have
+    no frequency to iterate on: reported at A_inf (damping ratio 1, or -1 if unstable, iterations 0,
+    added_mass 'A_inf'); exact zeros (no stiffness, no damping) are skipped.
     """
     M0, K, D = (np.asarray(a, float) for a in (M0, K, D))
     n = M0.shape[0]
@@ -134,6 +135,19 @@ def wet_modes(M0, K, D, hydro, *, J=None, enabled=None, labels=None, tol: float 
                and _mac(o.shape[idx], full[idx, None])[0] > 0.999 for o in out):
             continue
         out.append(mode)
+    # non-oscillatory (overdamped) eigenvalues: no frequency to iterate on, reported at A_inf as
+    # modal_analysis does (damping ratio 1, or -1 if unstable)
+    Mi = matrices(None)[0]
+    for k in np.flatnonzero((np.abs(lam0) > zero_tol * scale) & (np.abs(lam0.imag) <= 1e-12 * np.abs(lam0))):
+        phi = vec0[:, k].real
+        e = np.abs(np.diag(Mi)) * phi**2
+        share = e / e.sum() if e.sum() > 0 else e
+        full = np.zeros(n, complex)
+        full[idx] = phi / phi[np.argmax(np.abs(phi))]
+        lk = lam0[k]
+        out.append(WetMode(abs(lk) / (2 * math.pi), 0.0, 1.0 if lk.real < 0 else -1.0,
+                           labels[idx[int(np.argmax(share))]], {labels[i]: float(s) for i, s in zip(idx, share)},
+                           complex(lk), full, iterations=0, converged=True, added_mass="A_inf"))
     out.sort(key=lambda md: md.frequency_hz)
     return out
 

@@ -97,3 +97,20 @@ def test_linear_model_wrapper_removes_a_inf_from_the_effective_mass():
     for a, b in zip(got, ref):
         assert a.frequency_hz == pytest.approx(b.frequency_hz, rel=1e-9)
     assert got[0].label == "surge"
+
+
+def test_overdamped_dof_is_reported_not_dropped():
+    """Surge oscillates, heave is overdamped (zeta = 2): both are returned, heave at A_inf with zeta 1."""
+    hyd = _hydro(4.0e5, 2.0e5)
+    M0, K, D = np.eye(6), np.eye(6), np.zeros((6, 6))
+    M0[0, 0], K[0, 0] = 1.0e6, 9.0e6
+    M0[2, 2], K[2, 2] = 1.0e6, 1.0e6
+    D[2, 2] = 2 * 2.0 * math.sqrt(K[2, 2] * (M0[2, 2] + 1.0))
+    en = np.zeros(6, bool)
+    en[[0, 2]] = True
+    modes = wet_modes(M0, K, D, hyd, enabled=en, labels=("surge", "sway", "heave", "roll", "pitch", "yaw"))
+    heave = [m for m in modes if m.label == "heave"]
+    assert len(heave) == 2 and all(m.damping_ratio == 1.0 and m.added_mass == "A_inf" for m in heave)
+    # the two real eigenvalues of the overdamped heave: their product is k / m
+    assert heave[0].eigenvalue.real * heave[1].eigenvalue.real == pytest.approx(K[2, 2] / (M0[2, 2] + 1.0), rel=1e-9)
+    assert [m.label for m in modes].count("surge") == 1
