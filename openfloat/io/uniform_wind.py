@@ -7,7 +7,9 @@ Layout (OpenFAST InflowWind, IfW_UniformWind): header lines at the top that cont
     horizontal linear shear (-), power-law exponent (-), vertical linear shear (-), gust speed (m/s)
 
 and, in InflowWind v3.5 and later, a 9th column upflow angle (deg; 0 when absent). The data end at
-the first row that is not numeric (or the end of the file). As InflowWind does, directions are
+the first row that is not numeric (or the end of the file). Times must not decrease; a repeated time
+is a step (rosco's example files use them; InflowWind's interval search never interpolates across a
+zero-width interval). As InflowWind does, directions are
 unwrapped so that two consecutive rows never differ by 180 deg or more (no interpolation across the
 +-180 deg seam). Returns SI (angles in rad); the field itself is
 :class:`openfloat.modules.inflow.wind_field.UniformWindField`.
@@ -94,10 +96,13 @@ def read_uniform_wind(path: str | Path) -> UniformWindData:
                             value=lines[first - 1 + bad].strip()[:80])
     t = a[:, 0]
     step = np.diff(t)
-    if np.any(step <= 0):
-        j = int(np.argmax(step <= 0)) + 1
-        raise DataFileError("uniform wind times must increase strictly", file=str(path), line=first + j,
-                            value=float(t[j]), expected=f"> {t[j - 1]:g} s")
+    if np.any(step < 0):
+        j = int(np.argmax(step < 0)) + 1
+        raise DataFileError("uniform wind times must not decrease", file=str(path), line=first + j,
+                            value=float(t[j]), expected=f">= {t[j - 1]:g} s (a repeated time is a step)")
+    if t.size > 1 and t[-1] <= t[0]:
+        raise DataFileError("uniform wind file spans no time", file=str(path), line=first, value=float(t[0]),
+                            expected="rows at two or more different times (or a single row)")
     if ncol == 8:
         a[:, 8] = 0.0
     direction = np.radians(a[:, 2])

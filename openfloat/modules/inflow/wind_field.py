@@ -161,15 +161,16 @@ def gather_points(a, b, c, out):
 @numba.njit(cache=True)
 def uniform_velocity(time, speed, direction, vshr, hlinshr, vlinshr, gust, upflow, vz, z_ref, l_ref,
                      t, pts, out):
-    """InflowWind uniform-wind formula at time t (parameters linearly interpolated, held at ends)."""
+    """InflowWind uniform-wind formula at time t (parameters linearly interpolated, held at ends;
+    at a repeated time the later row applies from that time on)."""
     n = time.size
     if n == 1 or t <= time[0]:
         j, w = 0, 0.0
     elif t >= time[n - 1]:
         j, w = n - 2, 1.0
     else:
-        j = np.searchsorted(time, t) - 1
-        w = (t - time[j]) / (time[j + 1] - time[j])
+        j = np.searchsorted(time, t, side="right") - 1   # time[j] <= t < time[j + 1]: repeated times
+        w = (t - time[j]) / (time[j + 1] - time[j])       # are steps (InflowWind's search does the same)
     j1 = j + 1 if n > 1 else 0
     v = (1 - w) * speed[j] + w * speed[j1]
     d = (1 - w) * direction[j] + w * direction[j1]
@@ -368,8 +369,8 @@ class UniformWindField:
     def __post_init__(self):
         self.time = np.ascontiguousarray(self.time, dtype=float)
         n = self.time.size
-        if n < 1 or (n > 1 and np.any(np.diff(self.time) <= 0)):
-            raise DeckError("uniform wind time must be strictly increasing", key="time",
+        if n < 1 or (n > 1 and (np.any(np.diff(self.time) < 0) or self.time[-1] <= self.time[0])):
+            raise DeckError("uniform wind time must be increasing (a repeated time is a step)", key="time",
                             value=self.time[:5].tolist())
         for name in ("speed", "direction", "vshr", "hlinshr", "vlinshr", "gust", "upflow", "vz"):
             val = getattr(self, name)

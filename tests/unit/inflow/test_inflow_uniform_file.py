@@ -49,15 +49,29 @@ def test_reader_unwraps_direction_as_inflowwind(tmp_path):
 
 
 def test_reader_errors_name_file_line_and_value(tmp_path):
-    rows = [(0.0, 8, 0, 0, 0, 0, 0, 0), (5.0, 8, 0, 0, 0, 0, 0, 0), (5.0, 9, 0, 0, 0, 0, 0, 0)]
+    rows = [(0.0, 8, 0, 0, 0, 0, 0, 0), (5.0, 8, 0, 0, 0, 0, 0, 0), (4.0, 9, 0, 0, 0, 0, 0, 0)]
     with pytest.raises(DataFileError) as e:
         read_uniform_wind(_write(tmp_path, rows))
-    assert e.value.line == 6 and "increase" in str(e.value) and "wind.hh" in str(e.value)
+    assert e.value.line == 6 and "decrease" in str(e.value) and "wind.hh" in str(e.value)
     p = tmp_path / "bad.hh"
     p.write_text(HEADER + "0 8 0 0 0\n")
     with pytest.raises(DataFileError) as e:
         read_uniform_wind(p)
     assert e.value.line == 4 and "8 or 9" in str(e.value)
+
+
+def test_repeated_time_is_a_step(tmp_path):
+    """rosco's example files repeat times: the later row applies from that time on (InflowWind's
+    search for Tdata(i) <= t < Tdata(i+1) skips the zero-width interval)."""
+    from openfloat.modules.inflow.wind_field import UniformWindField
+
+    rows = [(0.0, 8, 0, 0, 0, 0, 0, 0), (0.0, 8, 0, 0, 0, 0, 0, 0), (10.0, 8, 0, 0, 0, 0, 0, 0),
+            (10.0, 12, 0, 0, 0, 0, 0, 0), (20.0, 12, 0, 0, 0, 0, 0, 0)]
+    d = read_uniform_wind(_write(tmp_path, rows))
+    f = UniformWindField(time=d.time, speed=d.speed, ref_height=90.0, ref_length=100.0)
+    hub = np.array([[0.0, 0.0, 90.0]])
+    for t, v in ((0.0, 8.0), (5.0, 8.0), (10.0 - 1e-9, 8.0), (10.0, 12.0), (15.0, 12.0)):
+        assert f.velocity_at(hub, t)[0, 0] == pytest.approx(v, rel=1e-9)
 
 
 def _inflowwind_by_hand(t, pts, rows, z_ref, l_ref, prop_deg=0.0):
@@ -109,3 +123,47 @@ def test_uniform_file_section_validates_and_rejects_a_missing_file(tmp_path):
         validate(dict(sec, file=str(tmp_path / "nope.hh")), schema, Where(str(tmp_path / "deck.yaml")),
                  prefix="inflow", resolve_path=lambda v, k: str(Path(v).resolve()))
     assert "inflow.file" in str(e.value)
+
+
+def test_rosco_example_uniform_wind_files_read_as_numpy_reads_them(tmp_path):
+    """The uniform wind files shipped with rosco's OpenFAST examples (Test_Cases/.../*.wnd), imported
+    through an InflowWind file (the IEA-15 one with WindType 2) and evaluated at the hub: the
+    horizontal speed is numpy's linear interpolation of the file's columns (np.loadtxt)."""
+    import re
+
+    from openfloat.core.contract import Context
+    from openfloat.io.openfast_deck.context import FstContext, ModuleFile
+    from openfloat.io.openfast_deck.inflowwind import map_inflowwind
+    from openfloat.io.rosco_data import rosco_available, rosco_test_cases_dir
+    from openfloat.modules.inflow.module import build_field
+
+    if not rosco_available():
+        pytest.skip("the rosco package is not installed")
+    cases = rosco_test_cases_dir()
+    iea = cases / "IEA-15-240-RWT" / "IEA-15-240-RWT" / "IEA-15-240-RWT_InflowFile.dat"
+    winds = sorted(cases.rglob("*.wnd"))
+    if not iea.is_file() or not winds:
+        pytest.skip("rosco's example wind files are not installed")
+    fst = tmp_path / "case.fst"
+    fst.write_text("--- OpenFAST ---\nsynthetic\n600  TMax  - s\n")
+    for wnd in winds:
+        text = re.sub(r"^\s*1(\s+WindType)", r"2\1", iea.read_text(), count=1, flags=re.M)
+        text = re.sub(r'^.*(\s+Filename_Uni)', f'"{wnd}"\\1', text, count=1, flags=re.M)
+        (tmp_path / "ifw.dat").write_text(text)
+        iw = ModuleFile.read(tmp_path / "ifw.dat", "InflowWind")
+        deck: dict = {}
+        map_inflowwind(FstContext(fst=ModuleFile.read(fst, "OpenFAST")), iw, deck)
+        cfg = deck["inflow"]
+        assert cfg["model"] == "uniform_file" and cfg["file"] == str(wnd)
+        assert cfg["reference_height"] == iw.get("RefHt_Uni") and cfg["reference_length"] == iw.get("RefLength")
+        cfg.setdefault("probe", None)
+        field, _, _ = build_field("uniform_file", cfg, Context(deck_file="", deck_dir=str(tmp_path), dt=0.1,
+                                                                t_max=600.0))
+        ref = np.loadtxt(wnd, comments="!")
+        hub = np.array([[0.0, 0.0, cfg["reference_height"]]])
+        for t in np.linspace(ref[0, 0], ref[-1, 0], 97):
+            v = field.velocity_at(hub, t)[0]
+            speed = np.interp(t, ref[:, 0], ref[:, 1]) + np.interp(t, ref[:, 0], ref[:, 7])
+            d = np.radians(np.interp(t, ref[:, 0], ref[:, 2]))
+            np.testing.assert_allclose(v, [speed * np.cos(d), -speed * np.sin(d), np.interp(t, ref[:, 0], ref[:, 3])],
+                                       rtol=1e-12, atol=1e-12)
