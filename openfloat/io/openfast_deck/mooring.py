@@ -53,8 +53,6 @@ MOORING_CHANNEL_ALIASES: dict[str, dict[str, str]] = _alias_table()
 _MAP_CH = re.compile(r"^(t|t_a)\[(\d+)\]$", re.IGNORECASE)
 _MD_TEN = re.compile(r"^(fairten|anchten)(\d+)$", re.IGNORECASE)
 _MD_NODE = re.compile(r"^l(\d+)n(\d+)p([xyz])$", re.IGNORECASE)
-# what MoorDyn itself accepts: FairTen/AnchTen, or an object letter (Line, Con/Point, Rod, Body) and number
-_MD_NAME = re.compile(r"^(fairten\d+|anchten\d+|[lcrbp][a-z]*\d+\w*)$", re.IGNORECASE)
 
 
 def openfloat_channel(name: str) -> str | None:
@@ -88,8 +86,8 @@ _MAP_OUTPUT_FLAGS = {
 def requested_mooring_channels(path, kind: str) -> list[tuple[str, str, Source]]:
     """The outputs a MAP++ (kind "map") or MoorDyn ("moordyn") file requests that openfloat writes:
     [(OpenFAST name, openfloat name, Source)], in the file's order (MAP++: per line after the repeat,
-    its flags; MoorDyn: the OUTPUTS list). Requests openfloat has no channel for are recorded as
-    drops by :func:`map_mooring`; this list is what an OutList mapping adds to outputs.channels."""
+    its flags; MoorDyn: the OUTPUTS list). The OutList mapping (outlist.py) reads the requests itself
+    and records those openfloat has no channel for; :func:`map_mooring` does not repeat them."""
     path = Path(path)
     out = []
     if kind == "map":
@@ -262,12 +260,9 @@ def _map_map(ctx: FstContext, path: Path, deck: dict) -> None:
     for lineno, t in rows:
         for flag, arg in (_map_flags(t[c_f:]) if c_f is not None else []):
             src = Source(path, lineno, flag.upper())
-            if flag in ("tension_fair", "tension_anch"):
-                continue                   # openfloat writes FAIRTEN<i>/ANCHTEN<i> of every line
             if flag in _MAP_OUTPUT_FLAGS:
-                rec.drop(src, flag, f"MAP++ output {_MAP_OUTPUT_FLAGS[flag]}[i] has no openfloat channel "
-                                    "(openfloat writes FAIRTEN<i> and ANCHTEN<i> of every line)", significant=False)
-            elif flag == "damage_time":
+                continue                   # output requests: accounted for by the OutList mapping (outlist.py)
+            if flag == "damage_time":
                 rec.drop(src, arg, "MAP++ reads damage_time but never acts on it (no line failure in its "
                                    "solution); for a line failure in openfloat add mooring.failures")
             elif flag in ("seg_size", "diagnostic"):
@@ -297,10 +292,11 @@ _MD_POINT_COLS = ("ID", "Node", "Point", "Connection", "Attachment", "Type", "X"
                   "Volume", "FX", "FY", "FZ", "CdA", "CA", "Ca")
 _MD_LINE_COLS = ("ID", "Line", "LineType", "Type", "AttachA", "NodeAnch", "EndA", "AttachB", "NodeFair", "EndB",
                  "UnstrLen", "Length", "NumSegs", "NSegs", "Outputs", "Flags", "LineOutputs", "Flags/Outputs")
-# line output-file letters (MoorDyn: one file per line with these quantities at every node or segment)
-_MD_LINE_OUT = {"v": "node velocities", "U": "wave velocities", "D": "drag forces", "t": "segment tensions",
-                "c": "internal damping forces", "s": "segment strains", "d": "segment strain rates",
-                "b": "seabed contact forces", "K": "curvatures", "W": "weights", "B": "buoyancy"}
+# line output-file letters (MoorDyn.f90, OutFlagList of a line: one file per line with these quantities)
+_MD_LINE_OUT = {"v": "node velocities", "U": "water velocities", "D": "drag forces", "b": "seabed contact forces",
+                "V": "VIV forces", "W": "node weights/buoyancy", "K": "curvatures", "t": "segment tensions",
+                "c": "segment internal damping forces", "s": "segment strains", "d": "segment strain rates",
+                "l": "segment stretched lengths"}
 _MD_INFO = {"echo": "echo files are not written", "writelog": "no MoorDyn log file",
             "writeunits": "the .out always has a units line", "outswitch": "MoorDyn's own output file is not "
             "written (openfloat's mooring channels go to the main .out)",
@@ -472,16 +468,13 @@ def _map_moordyn(ctx: FstContext, path: Path, deck: dict) -> None:
     if spec.options.get("failures"):
         rec.note(f"{path.name}: FAILURE table ({len(spec.options['failures'])} events) read from the file at run "
                  "time")
-    # OUTPUTS: node positions need node_outputs; requests openfloat has no channel for are dropped, one
-    # record per row of the list
+    # OUTPUTS: node positions need node_outputs (the requests themselves, and those openfloat has no
+    # channel for, are accounted for by the OutList mapping, outlist.py, through openfloat_channel)
     n = len(spec.lines)
-    unknown: dict[int, list[str]] = {}
     for lineno, tok in _moordyn_output_tokens(sec):
         src = Source(path, lineno, "OUTPUTS")
-        ours = openfloat_channel(tok)
         m_node, m_ten = _MD_NODE.match(tok), _MD_TEN.match(tok)
-        if ours is None:
-            unknown.setdefault(lineno, []).append(tok)
+        if m_node is None and m_ten is None:
             continue
         line = int((m_node or m_ten).group(2 if m_ten else 1))
         if not 1 <= line <= n:
@@ -494,13 +487,6 @@ def _map_moordyn(ctx: FstContext, path: Path, deck: dict) -> None:
                                    "writes 'Invalid')", significant=False)
                 continue
             node_lines.setdefault(line, src)
-    for lineno, toks in unknown.items():
-        bad = [t for t in toks if not _MD_NAME.match(t)]
-        reason = ("no openfloat channel for these MoorDyn outputs (openfloat's mooring channels: FAIRTEN<i>, "
-                  "ANCHTEN<i>, L<i>N<j>px/py/pz)")
-        if bad:
-            reason += f"; {', '.join(bad)}: not a MoorDyn channel name either (MoorDyn writes 'Invalid')"
-        rec.drop(Source(path, lineno, "OUTPUTS"), " ".join(toks), reason, significant=False)
     if node_lines:
         first = min(node_lines.values(), key=lambda s: s.line or 0)
         rec.put(deck, "mooring.node_outputs", sorted(node_lines), first)

@@ -154,13 +154,14 @@ def _map(tmp_path, flags="tension_fair", options="repeat 120 240"):
 
 
 def test_map_flags_without_counterpart_are_recorded(tmp_path):
-    """damage_time: MAP++ parses it but never acts on it (no failure, as in OpenFAST); H_FAIR: no channel."""
+    """damage_time: MAP++ parses it but never acts on it (no failure, as in OpenFAST); output flags such
+    as H_FAIR are the OutList mapping's (outlist.py) and not recorded twice."""
     ctx, deck, path = _map(tmp_path, flags="tension_fair damage_time 42.5 h_fair")
     assert "failures" not in deck["mooring"]
     by_key = {d.source.key: d for d in ctx.record.dropped}
     assert by_key["DAMAGE_TIME"].value == "42.5" and by_key["DAMAGE_TIME"].source == Source(path, 13, "DAMAGE_TIME")
     assert "never acts on it" in by_key["DAMAGE_TIME"].reason and by_key["DAMAGE_TIME"].significant
-    assert "no openfloat channel" in by_key["H_FAIR"].reason and not by_key["H_FAIR"].significant
+    assert "H_FAIR" not in by_key and "TENSION_FAIR" not in by_key
 
 
 def test_map_solver_options_are_recorded_with_their_reason(tmp_path):
@@ -212,9 +213,7 @@ def test_iea15_moordyn_v2_options_and_outputs():
         assert word.lower() in _line_at(path, src.line).lower()
     dropped = {d.source.key: d for d in ctx.record.dropped}
     assert {"dtIC", "threshIC"} <= set(dropped) and "CdScaleIC" not in dropped     # CdScaleIC = 4 = ours
-    out_drops = [d for d in ctx.record.dropped if d.source.key == "OUTPUTS"]
-    assert any("Con1fx" in d.value for d in out_drops) and any("MoorDyn writes 'Invalid'" in d.reason
-                                                             for d in out_drops if d.value == "fx")
+    assert not [d for d in ctx.record.dropped if d.source.key == "OUTPUTS"]     # outlist.py's to record
     assert "node_outputs" not in m
     assert [(a, b) for a, b, _ in requested_mooring_channels(path, "moordyn")] == \
         [(f"{w}{i}", f"{w}{i}") for w in ("FAIRTEN", "ANCHTEN") for i in (1, 2, 3)]
