@@ -60,6 +60,12 @@ def run(deck: str | Path | Deck, *, outdir: str | Path | None = None, t_max: flo
     if deck.imported is not None:
         result.summary["openfast_import"] = deck.imported.summary()
     if outdir is not None:
+        if deck.data["outputs"].get("outb"):
+            from openfloat.io.outb_file import write_outb
+
+            t0 = deck.data["outputs"].get("t_start", 0.0) - 1e-6 * deck.data["simulation"]["dt"]
+            write_outb(outdir / f"{deck.file.stem}.outb", result.names, result.units,
+                       result.data[result.data[:, 0] >= t0], deck.data["description"] or deck.name)
         write_summary(result.summary, outdir / "summary.json")
         if deck.data["outputs"].get("figures"):
             from openfloat.viz.run_report import figure_page_from_result

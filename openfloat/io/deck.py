@@ -68,6 +68,9 @@ OUTPUTS = {
     "unavailable": Field("choice", choices=("error", "warn"), default="error",
                          description="requested channels no module provides: error, or warn (listed once at run start, "
                                      "stored in summary.json, skipped); names match case-insensitively"),
+    "outb": Field("bool", default=False,
+                  description="with an output folder, also write <name>.outb (OpenFAST's compressed binary format, "
+                              "OutFileFmt 2; openfloat/io/outb_file.py)"),
     "t_start": Field("float", "s", minimum=0.0, default=0.0,
                      description="time of the first row written to the .out (OpenFAST TStart); "
                                  "earlier rows are not written"),

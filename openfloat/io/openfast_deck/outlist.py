@@ -15,6 +15,8 @@ same): InflowWind, ElastoDyn, BeamDyn, AeroDyn, ServoDyn, SeaState, HydroDyn, Su
 MAP/MoorDyn/FEAMooring, IceFloe/IceDyn. Names go through the alias table (channel_names.py);
 the written name stays what the file asked for (``outputs.names``). Imported decks use
 ``outputs.unavailable: warn``: names no module provides are listed once at run start.
+Timing from the .fst: DT_Out -> simulation.output_every (a whole multiple of DT), TStart ->
+outputs.t_start, OutFileFmt 0/2-5 -> outputs.outb (the text .out is always written).
 """
 
 from __future__ import annotations
@@ -231,15 +233,15 @@ def _time_options(ctx: FstContext, deck: dict) -> None:
     if fst.has("OutFileFmt"):
         fmt = fst.get("OutFileFmt", int)
         if fmt not in (0, 1, 2, 3, 4, 5):
-            raise fst.unsupported("OutFileFmt", fmt, "1 (text .out); 0 and 2-5 are written as the text .out")
-        if fmt == 0:      # OpenFAST's undocumented regression-test mode: text (no time stamp) and binary
-            rec.substitute("OutFileFmt 0 (OpenFAST's regression-test mode, text and binary): writing the text .out "
-                           "only (openfloat writes no binary .outb)")
-        elif fmt in (3, 5):
-            rec.substitute(f"OutFileFmt {fmt}: writing the text .out only (openfloat writes no binary .outb)")
-        elif fmt != 1:
-            rec.substitute(f"OutFileFmt {fmt}: writing the text .out instead of the binary .outb "
-                           "(openfast_io's FASTOutputFile reads both)")
+            raise fst.unsupported("OutFileFmt", fmt, "0-5 (1 text .out, 2 binary .outb, 3 both, 4/5 as 2/3)")
+        src = fst.src("OutFileFmt")
+        if fmt != 1:                   # 0: OpenFAST's regression-test mode (text and binary)
+            rec.put(deck, "outputs.outb", True, src)
+        if fmt in (2, 4):
+            rec.substitute(f"OutFileFmt {fmt}: the text .out is written as well as the binary .outb")
+        if fmt in (4, 5):
+            rec.substitute(f"OutFileFmt {fmt}: the .outb is OpenFAST's compressed format (OutFileFmt 2/3), "
+                           "not the uncompressed one")
     if fst.has("TabDelim") and fst.get("TabDelim", bool) is False:
         rec.drop(fst.src("TabDelim"), False, "openfloat's .out is always tab-delimited", significant=False)
     if fst.has("OutFmt"):

@@ -331,9 +331,14 @@ def test_tstart_beyond_tmax_is_an_error(tmp_path):
         _map(tmp_path, tstart=700.0)
 
 
-def test_binary_output_format_is_announced(tmp_path):
-    ctx, _ = _map(tmp_path, fmt=2)
+def test_binary_output_format_writes_outb_and_is_announced(tmp_path):
+    ctx, deck = _map(tmp_path, fmt=2)
+    assert deck["outputs"]["outb"] is True
     assert any("OutFileFmt 2" in s and "text .out" in s for s in ctx.record.substitutions)
+    one = tmp_path / "one"
+    one.mkdir()
+    ctx, deck = _map(one, fmt=1)
+    assert "outb" not in deck["outputs"] and not ctx.record.substitutions
     bad = tmp_path / "bad"
     bad.mkdir()
     with pytest.raises(DeckError, match="OutFileFmt"):
@@ -434,3 +439,26 @@ def test_imported_outlist_run_matches_openfast_header(tmp_path):
     np.testing.assert_array_equal(res.channel("LSShftTq"), res.channel("RotTorq"))  # ElastoDyn's RotTorq
     summary = json.loads((tmp_path / "summary.json").read_text())
     assert "RtFldCp" in summary["channels"] and summary["unavailable_channels"] == res.summary["unavailable_channels"]
+
+
+def test_outb_written_and_read_back_by_openfast_io(tmp_path):
+    """outputs.outb: OpenFAST's compressed .outb, read by openfast_io: names, units, times exact,
+    values within the int16 packing step (range / 65535) of each channel."""
+    pytest.importorskip("openfast_io")
+    from openfast_io.FAST_output_reader import FASTOutputFile
+
+    from openfloat.simulation import run
+
+    over = {"outputs": {"channels": ["PtfmHeave", "PtfmTVzi", "HydroFzi", "PtfmSurge"], "outb": True,
+                        "names": {"PtfmTVzi": "PtfmTVzi_long_name"}, "t_start": 0.1}}
+    res = run(_osc(tmp_path, "bin"), outdir=tmp_path / "out", overrides=over)
+    of = FASTOutputFile(str(tmp_path / "out" / "bin.outb"))
+    assert list(of.info["attribute_names"]) == res.names
+    assert list(of.info["attribute_units"]) == res.units
+    keep = res.data[res.time >= 0.1 - 1e-9]
+    assert of.data.shape == keep.shape
+    np.testing.assert_allclose(of.data[:, 0], keep[:, 0], rtol=0, atol=1e-12)
+    step = (keep.max(axis=0) - keep.min(axis=0)) / 65535.0
+    err = np.abs(of.data - keep)
+    assert np.all(err[:, 1:] <= 0.51 * step[1:] + 1e-6 * np.abs(keep[:, 1:]).max(axis=0) + 1e-12)
+    assert np.all(of.data[:, 4] == keep[:, 4])          # a constant channel (no surge) is exact
