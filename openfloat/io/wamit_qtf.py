@@ -38,7 +38,7 @@ from openfloat.io.wamit import G_DEFAULT, RHO_DEFAULT, _heading_key, _index, _nd
     _rows, _scale_vector
 
 __all__ = ["WamitQTF", "read_wamit_qtf", "write_wamit_qtf", "qtf_symmetry_error", "qtf_kind",
-           "read_wamit_out_drift"]
+           "read_wamit_out_drift", "diagonal_vs_mean_drift"]
 
 
 @dataclass(frozen=True)
@@ -170,6 +170,33 @@ def qtf_symmetry_error(qtf: WamitQTF) -> np.ndarray:
     err = (np.abs(v - mirror).reshape(-1, n) / scale).max(axis=0)
     if qtf.kind == "difference":
         err = np.maximum(err, (np.abs(qtf.diagonal().imag).reshape(-1, n) / scale).max(axis=0))
+    return err
+
+
+def diagonal_vs_mean_drift(qtf: WamitQTF, omega, headings, D) -> np.ndarray:
+    """Per mode (n,): largest |Re F-(w, w, b, b) - D(w, b)| / max|D| over the (w, b) both tables hold
+    (frequencies matched to 1e-4 relative: WAMIT prints periods to 5-7 digits). D (n_w, n_b, n) from
+    :func:`openfloat.io.wamit.read_wamit_drift` (.7/.8/.9) or :func:`read_wamit_out_drift`. Momentum (.8)
+    and pressure-integration (.9, .12d) drift agree only to the accuracy of the panel solution."""
+    if qtf.kind != "difference":
+        raise DataFileError("only a difference QTF has the mean drift on its diagonal", file=qtf.file,
+                            value=qtf.kind, expected="difference")
+    omega = np.asarray(omega, float)
+    headings = np.asarray(headings, float)
+    D = np.asarray(D, float)
+    diag = qtf.diagonal().real
+    n = min(diag.shape[-1], D.shape[-1])
+    err = np.zeros(n)
+    scale = np.maximum(np.abs(D[..., :n]).reshape(-1, n).max(axis=0), 1e-300)
+    for a, w in enumerate(qtf.omega):
+        ka = np.flatnonzero(np.abs(omega - w) <= 1e-4 * w)
+        if ka.size == 0:
+            continue
+        for h, b in enumerate(qtf.headings):
+            kb = np.flatnonzero(np.abs(headings - b) <= 1e-6)
+            if kb.size == 0:
+                continue
+            err = np.maximum(err, np.abs(diag[a, h, :n] - D[ka[0], kb[0], :n]) / scale)
     return err
 
 

@@ -76,6 +76,40 @@ def resolve_second_order(config: dict, err=None) -> SecondOrderPlan:
                            drift_file=dfile, key=key)
 
 
+def _diagonal_check(q, path, rho, g, ulen) -> dict:
+    """{drift file: per-mode max |diag(.12d) - D| / max|D|} for the .7/.8/.9 files next to the QTF file; a
+    warning when a loaded mode (|D| above 1e-3 of the largest force/moment) differs by more than 5 %."""
+    import warnings
+    from pathlib import Path
+
+    from openfloat.core.errors import DataFileError
+    from openfloat.io.wamit import read_wamit_drift
+    from openfloat.io.wamit_qtf import diagonal_vs_mean_drift
+
+    out = {}
+    base = Path(path).with_suffix("")
+    for ext in (".9", ".8", ".7"):
+        f = Path(str(base) + ext)
+        if not f.is_file():
+            continue
+        try:
+            w, b, D = read_wamit_drift(f, rho=rho, g=g, ulen=ulen)
+        except DataFileError as exc:
+            warnings.warn(f"mean-drift file next to the QTF not compared: {exc}", stacklevel=3)
+            continue
+        err = diagonal_vs_mean_drift(q, w, b, D)
+        out[str(f)] = [round(float(e), 6) for e in err]
+        big = np.abs(D[..., :err.size]).reshape(-1, err.size).max(axis=0)
+        rot = (np.arange(err.size) % 6) >= 3
+        ref = np.where(rot, big[rot].max(initial=0.0), big[~rot].max(initial=0.0))
+        loaded = big > 1e-3 * ref            # modes the waves load (not numerical noise)
+        if np.any(err[loaded] > 0.05):
+            warnings.warn(f"{path}: the QTF diagonal differs from the mean drift of {f} by up to "
+                          f"{100 * err[loaded].max():.1f} % (modes {list(np.flatnonzero(loaded & (err > 0.05)) + 1)})",
+                          stacklevel=3)
+    return out
+
+
 def build_full_qtf_loads(config: dict, plan: SecondOrderPlan, waves, *, rest_xy, dt: float, t_max: float,
                          rho: float, g: float, err):
     """(SecondOrderLoads | None, info dict) of the full-QTF parts of the plan; err(key, msg, value, expected)
@@ -113,6 +147,9 @@ def build_full_qtf_loads(config: dict, plan: SecondOrderPlan, waves, *, rest_xy,
         info[f"{name}_qtf"] = {"file": str(path), "frequencies": int(q.omega.size), "headings_deg":
                       np.rad2deg(q.headings).round(6).tolist(),
                       "omega_range": [float(q.omega[0]), float(q.omega[-1])]}
+        if name == "difference":
+            info["difference_qtf"]["diagonal_vs_mean_drift"] = _diagonal_check(q, path, rho, g,
+                                                                               config.get("wamit_ulen", 1.0))
         if waves.omega.max() > q.omega[-1] * (1 + 1e-9) or waves.omega[waves.omega > 0].min() < q.omega[0]:
             info[f"{name}_qtf"]["note"] = (f"wave components outside {q.omega[0]:.3g}-{q.omega[-1]:.3g} rad/s (the QTF "
                                   "table) carry reduced (below) or no (above) second-order load")

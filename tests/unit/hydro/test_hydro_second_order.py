@@ -368,3 +368,28 @@ def test_against_raft_frequency_domain_second_order_loads():
         var.append(((L.series - L.mean) ** 2).mean(axis=0))
     ratio = np.mean(var, axis=0)[[0, 2, 4]] / var_raft[[0, 2, 4]]
     assert np.all(np.abs(ratio - 1) < 0.1), ratio          # 8 seeds: measured 0.99, 1.02, 0.99
+
+
+def test_module_compares_the_qtf_diagonal_with_a_mean_drift_file_next_to_it(tmp_path):
+    """A .9 next to the .12d: its deviation from the QTF diagonal is reported, and warned about above 5 %."""
+    from openfloat.io.wamit import read_wamit, write_wamit_1, write_wamit_3, write_wamit_drift, write_wamit_hst
+    from openfloat.io.wamit_qtf import read_wamit_qtf, write_wamit_qtf
+
+    src = _iea15_root()
+    wd = read_wamit(src, rho=RHO, g=G)
+    root = tmp_path / "semi"
+    write_wamit_1(str(root) + ".1", wd.omega, wd.A, wd.B, A_inf=wd.A_inf, rho=RHO)
+    write_wamit_3(str(root) + ".3", wd.omega_exc, wd.headings, wd.X, rho=RHO, g=G)
+    write_wamit_hst(str(root) + ".hst", wd.C_hst, rho=RHO, g=G)
+    q = read_wamit_qtf(src + ".12d", rho=RHO, g=G)
+    write_wamit_qtf(str(root) + ".12d", q.omega, q.headings, q.values, rho=RHO, g=G)
+    D = q.diagonal().real
+    write_wamit_drift(str(root) + ".9", q.omega, q.headings, D, rho=RHO, g=G, qtf_format=False)
+    ini, _ = _module({"wamit": str(root), "second_order": {"difference": "full_qtf"}}, t_max=20.0)
+    err = ini.params.info["second_order"]["difference_qtf"]["diagonal_vs_mean_drift"][str(root) + ".9"]
+    assert max(err[i] for i in (0, 2, 4)) < 1e-6
+    D2 = D.copy()
+    D2[:, :, 0] *= 1.1
+    write_wamit_drift(str(root) + ".9", q.omega, q.headings, D2, rho=RHO, g=G, qtf_format=False)
+    with pytest.warns(UserWarning, match="differs from the mean drift"):
+        _module({"wamit": str(root), "second_order": {"difference": "full_qtf"}}, t_max=20.0)

@@ -8,8 +8,8 @@ import pytest
 
 from openfloat.core.errors import DataFileError
 from openfloat.io.wamit import read_wamit_drift
-from openfloat.io.wamit_qtf import (qtf_kind, qtf_symmetry_error, read_wamit_out_drift, read_wamit_qtf,
-                                    write_wamit_qtf)
+from openfloat.io.wamit_qtf import (diagonal_vs_mean_drift, qtf_kind, qtf_symmetry_error, read_wamit_out_drift,
+                                    read_wamit_qtf, write_wamit_qtf)
 
 RHO, G = 1025.0, 9.80665
 LOADED = [0, 2, 4]    # surge, heave, pitch: the modes a head sea loads on the symmetric semi
@@ -50,6 +50,8 @@ def test_iea15_difference_qtf_symmetry_and_diagonal_vs_mean_drift():
         scale = np.abs(q.values[..., i]).max()
         # .out prints 6 digits and the phase to a degree (0 / 180)
         assert np.abs(q.diagonal()[:, 0, i].real - Do[:, 0, i]).max() < 1e-6 * scale, i
+    assert np.all(diagonal_vs_mean_drift(q, wo, bo, Do)[LOADED] < 1e-5)
+    assert np.all(diagonal_vs_mean_drift(q, w, b, D) == 0.0)
     # short waves push the hull downwave (reflection): positive surge drift above 1 rad/s
     assert np.all(q.diagonal()[q.omega > 1.0, 0, 0].real > 0)
 
