@@ -37,6 +37,10 @@ def _file_format(path: Path, fmt: str) -> str:
     if fmt != "auto":
         return fmt
     text = path.read_text(errors="replace").upper()
+    # MoorDyn v1 files have the same three section titles as MAP++ files; only MoorDyn's have NumSegs
+    # (lines table) and a MoorDyn banner
+    if "NUMSEGS" in text or "MOORDYN" in text.split("\n", 1)[0]:
+        return "moordyn"
     return "map" if ("LINE DICTIONARY" in text and "NODE PROPERTIES" in text and "SOLVER OPTIONS" in text) \
         else "moordyn"
 

@@ -315,6 +315,16 @@ def test_moordyn_v1_layout(tmp_path):
     assert [ln.n_segments for ln in spec.lines] == [20] and spec.points[1].kind == "body"
 
 
+def test_auto_format_tells_moordyn_v1_from_map(tmp_path, reference):
+    """MoorDyn v1 files carry MAP++'s three section titles; format 'auto' must still read them as MoorDyn."""
+    from openfloat.modules.mooring.system_adapter import _file_format
+
+    _, _, path = _synthetic(tmp_path, _MD_V1.format(depth="320.0", extra=""), depth=320.0)
+    assert _file_format(path, "auto") == "moordyn"
+    _, _, map_path = _import_fst(reference(*OC3_FST), "map", 320.0)
+    assert _file_format(map_path, "auto") == "map"
+
+
 def test_moordyn_water_depth_other_than_the_fst_is_refused(tmp_path):
     with pytest.raises(UnsupportedInput) as e:
         _synthetic(tmp_path, _MD_V1.format(depth="300.0", extra=""), depth=320.0)
