@@ -441,3 +441,52 @@ def test_imported_rosco_infile_finds_its_performance_file_from_any_working_folde
         assert y.gen_torque > 0 and y.contactor == 1
     finally:
         c.close()
+
+
+def _set(sd_path: Path, key: str, value: str) -> None:
+    """Replace the value in front of ``key`` in a synthetic OpenFAST file (or append the line)."""
+    import re
+
+    text = sd_path.read_text()
+    pat = re.compile(r"^\S+(\s+" + re.escape(key) + r"\s)", re.M)
+    text, n = pat.subn(lambda m: value + m.group(1), text, count=1)
+    if n == 0:
+        text = text.replace("END of input file", f"{value}   {key}   - added\nEND of input file")
+    sd_path.write_text(text)
+
+
+@pytest.mark.parametrize("key,value", [("TPCOn", "5.0"), ("TimGenOn", "5.0"), ("NumNStC", "1"), ("AfCmode", "1"),
+                                       ("TYawManS", "10.0"), ("HSSBrMode", "1"), ("DLL_Ramp", "True")])
+def test_inputs_that_would_change_the_physics_are_refused_by_key_and_line(tmp_path, key, value):
+    _rosco_infile(tmp_path)
+    _, _ = _synthetic(tmp_path)
+    _set(tmp_path / "sd.dat", key, value)
+    if key == "HSSBrMode":
+        _set(tmp_path / "sd.dat", "THSSBrDp", "10.0")       # timed brake within TMax, no manoeuvre
+    if key == "DLL_Ramp":
+        _set(tmp_path / "sd.dat", "DLL_DT", "0.05")         # ramp between DLL calls longer than DT
+    f = ModuleFile.read(tmp_path / "case.fst", "OpenFAST")
+    ctx = FstContext(fst=f)
+    ctx.t_max, ctx.dt = 60.0, 0.0125
+    sd = ModuleFile.read(tmp_path / "sd.dat", "ServoDyn")
+    with pytest.raises(UnsupportedInput) as e:
+        map_servodyn(ctx, sd, {})
+    want = "THSSBrDp" if key == "HSSBrMode" else key
+    assert e.value.key == want and e.value.line == sd.keys.line_of(want) and "sd.dat" in str(e.value)
+
+
+def test_servodyn_dt_is_the_dll_interval_when_dll_dt_is_default(tmp_path):
+    _rosco_infile(tmp_path)
+    _, _ = _synthetic(tmp_path)
+    _set(tmp_path / "sd.dat", "DT", "0.025")
+    f = ModuleFile.read(tmp_path / "case.fst", "OpenFAST")
+    ctx = FstContext(fst=f)
+    ctx.t_max, ctx.dt = 60.0, 0.0125
+    sd = ModuleFile.read(tmp_path / "sd.dat", "ServoDyn")
+    deck: dict = {}
+    map_servodyn(ctx, sd, deck)
+    assert deck["servo"]["discon"]["dt"] == 0.025 and ctx.record.sources["servo.discon.dt"].key == "DT"
+    _set(tmp_path / "sd.dat", "DLL_DT", "0.05")
+    deck = {}
+    map_servodyn(ctx, ModuleFile.read(tmp_path / "sd.dat", "ServoDyn"), deck)
+    assert deck["servo"]["discon"]["dt"] == 0.05 and ctx.record.sources["servo.discon.dt"].key == "DLL_DT"
