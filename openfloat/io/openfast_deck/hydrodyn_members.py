@@ -234,10 +234,14 @@ def hydrodyn_members(ctx: FstContext, hd: ModuleFile, reference_point=(0.0, 0.0,
             if "AxCd" in vals and vals["AxCd"] and int(arow.get("AxFDMod", 0) or 0) != 0:
                 raise _unsupported(hd, arow, "AxFDMod", arow["AxFDMod"], "0 (quadratic axial drag on the end area)")
             if len(use.get(jid, [])) > 1:
+                if _net_end_area(jid, members.rows, joints, props) <= 1e-6 * (0.25 * math.pi * max(d1, d2) ** 2):
+                    ends.append(False)  # e.g. collinear members of one diameter: the end faces cancel (HydroDyn)
+                    continue
                 others = use[jid]
-                raise _unsupported(hd, jrow, "JointAxID", aid, "axial coefficients only at joints of a single member",
-                                   f"joint {jid} joins members {others}: the net end area of shared joints is not "
-                                   "supported")
+                raise _unsupported(hd, jrow, "JointAxID", aid, "axial coefficients at a joint of one member or "
+                                   "where the members' end faces cancel",
+                                   f"joint {jid} joins members {others} with a net end area (e.g. a step in "
+                                   "diameter): not supported")
             if axial_vals and axial_vals != vals:
                 raise _unsupported(hd, jrow, "JointAxID", aid, "the same axial coefficient set at both exposed ends",
                                    f"member {mid} has different axial coefficients at its two ends")
@@ -287,6 +291,21 @@ def hydrodyn_members(ctx: FstContext, hd: ModuleFile, reference_point=(0.0, 0.0,
             out.append(MemberDeck(v, src))
         _drop_member_extras(ctx, hd, r, coefs, mod, mid, prop_pot, tapered, c_at)
     return out
+
+
+def _net_end_area(jid: int, rows, joints: dict, props: dict) -> float:
+    """|sum_i A_i e_i| over the members meeting at joint ``jid``: A_i = pi D_i^2 / 4 of member i's end
+    there, e_i the unit vector from the joint into member i (HydroDyn's net end area of a joint) [m^2]."""
+    net = np.zeros(3)
+    for r in rows:
+        for here, there, prop in (("MJointID1", "MJointID2", "MPropSetID1"), ("MJointID2", "MJointID1", "MPropSetID2")):
+            if int(r[here]) != jid:
+                continue
+            a, b = joints[int(r[here])], joints[int(r[there])]
+            e = np.array([b["Jointxi"] - a["Jointxi"], b["Jointyi"] - a["Jointyi"], b["Jointzi"] - a["Jointzi"]], float)
+            d = float(props[int(r[prop])]["PropD"])
+            net += 0.25 * math.pi * d * d * e / np.linalg.norm(e)
+    return float(np.linalg.norm(net))
 
 
 def _breaks(coefs: _Coefficients, mod: int, x1, x2) -> list[float]:

@@ -324,3 +324,20 @@ def test_v3_hydrodyn_layout_with_fewer_columns(tmp_path):
     with pytest.raises(UnsupportedInput) as e:
         _map(tmp_path, hydrodyn_v3_text(force_flags="False", pot_mod=1, pot_file="body"), env=False)
     assert e.value.key == "PtfmSgF"
+
+
+def test_shared_joint_end_faces_cancel_or_are_refused(tmp_path):
+    """Two collinear full members of one diameter: the joint between them has no net end area (its axial
+    coefficients act nowhere), the free ends keep theirs; a step in diameter at the shared joint is refused."""
+    joints = ["1 0 0 -20 1 0", "2 0 0 -10 1 0", "3 0 0 5 1 0"]
+    axial = ["1 0.0 0.4 1.0 0 0.0 1.0"]
+    members = ["1 1 2 1 1 1 0 1.0 1 1 FALSE", "2 2 3 1 1 1 0 1.0 1 1 FALSE"]
+    _, _, deck = _map(tmp_path, hydrodyn_text(joints=joints, axial=axial, members=members))
+    m1, m2 = deck["hydro"]["members"]
+    assert m1["exposed_ends"] == [True, False] and m2["exposed_ends"] == [False, True]
+    assert (m1["axial_ca"], m1["axial_cp"]) == (0.4, 1.0)
+    text = hydrodyn_text(joints=joints, axial=axial, props=["1 6.0 0.01", "2 9.0 0.01"],
+                         members=["1 1 2 2 2 1 0 1.0 1 1 FALSE", "2 2 3 1 1 1 0 1.0 1 1 FALSE"])
+    with pytest.raises(UnsupportedInput) as e:
+        _map(tmp_path, text)
+    assert e.value.key == "JointAxID" and "net end area" in str(e.value)
