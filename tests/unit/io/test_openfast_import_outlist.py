@@ -462,3 +462,31 @@ def test_outb_written_and_read_back_by_openfast_io(tmp_path):
     err = np.abs(of.data - keep)
     assert np.all(err[:, 1:] <= 0.51 * step[1:] + 1e-6 * np.abs(keep[:, 1:]).max(axis=0) + 1e-12)
     assert np.all(of.data[:, 4] == keep[:, 4])          # a constant channel (no surge) is exact
+
+
+def test_imported_tlp_deck_out_header_and_first_row_match_openfast(tmp_path):
+    """mit_tlp_still.fst through the whole importer and 0.1 s of run: every channel of OpenFAST v5's
+    .out of the same deck that openfloat provides is written under OpenFAST's name, in OpenFAST's
+    order, with its unit; the initial-condition channels agree at t = 0."""
+    from openfloat.io.openfast_deck.fst import load_openfast_deck
+    from openfloat.io.out_file import read_out
+    from openfloat.simulation import run
+
+    ref_path = _ref("openfast_outputs/mit_tlp_still.out")
+    ref_data, ref_names, ref_units = read_out(ref_path)
+    deck = load_openfast_deck(DECKS["mit_tlp"]())
+    assert deck.data["outputs"]["unavailable"] == "warn"
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        res = run(deck, t_max=0.1, outdir=tmp_path)
+    data, names, units = read_out(tmp_path / "mit_tlp_still.out")
+    assert names == res.names
+    common = [n for n in ref_names if n in names]
+    assert len(common) >= len(ref_names) - 2
+    assert [names.index(n) for n in common] == sorted(names.index(n) for n in common)
+    for n in common:
+        assert units[names.index(n)] == ref_units[ref_names.index(n)].strip("[]()"), n
+    initial = ["Wind1VelX", "BldPitch1", "RotSpeed", "GenSpeed", "PtfmSurge", "PtfmSway", "PtfmHeave",
+               "PtfmRoll", "PtfmPitch", "PtfmYaw", "Wave1Elev"] + [f"T[{i}]" for i in range(1, 9)]
+    for n in initial:
+        assert data[0, names.index(n)] == pytest.approx(ref_data[0, ref_names.index(n)], rel=1e-3, abs=1e-9), n
