@@ -490,3 +490,39 @@ def test_imported_tlp_deck_out_header_and_first_row_match_openfast(tmp_path):
                "PtfmRoll", "PtfmPitch", "PtfmYaw", "Wave1Elev"] + [f"T[{i}]" for i in range(1, 9)]
     for n in initial:
         assert data[0, names.index(n)] == pytest.approx(ref_data[0, ref_names.index(n)], rel=1e-3, abs=1e-9), n
+
+
+def test_aerodyn_blade_node_outputs_map_to_node_channels(tmp_path):
+    """AeroDyn B<b>N<k><q> (k-th of BlOutNd) and the blade-node list (BldNd_BladesOut blades, every
+    node of NumBlNds) -> aero.node_channels AB<b>N<nnn><q>, written under AeroDyn's names."""
+    fst, _ = _synthetic_deck(tmp_path)
+    _write(tmp_path / "blade.dat", "        4   NumBlNds   - Number of blade nodes (-)\n")
+    ad = _write(tmp_path / "ad15.dat", """\
+"blade.dat"   ADBlFile(1)  - blade file
+          2   NBlOuts      - Number of blade node outputs [0 - 9] (-)
+          1,  3  BlOutNd   - Blade nodes whose values will be output  (-)
+              OutList      - list
+"B1N2Alpha"
+"B2N1Cl"
+"B1N3Alpha"
+"B1N1Vindx"
+END
+====== Outputs for all blade stations =====
+          2   BldNd_BladesOut     - Number of blades to output all node information at
+"All"         BldNd_BlOutNd       - all
+              OutList             - list
+AxInd
+Vindx
+END
+""")
+    ctx = _ctx(fst)
+    deck: dict = {"aero": {}}
+    map_outputs(ctx, [("AeroDyn", read_outlist(ModuleFile.read(ad, "AeroDyn")))], deck)
+    o = deck["outputs"]
+    nodal = [f"AB{b}N{j:03d}AxInd" for b in (1, 2) for j in range(1, 5)]
+    assert o["channels"][:2] == ["AB1N003Alpha", "AB2N001Cl"]
+    assert o["channels"][2] == "B1N3Alpha" and o["channels"][3] == "B1N1Vindx"   # k > NBlOuts / no quantity
+    assert o["channels"][4:] == nodal
+    assert o["names"]["AB1N003Alpha"] == "B1N2Alpha" and "AB1N001AxInd" not in o["names"]
+    assert deck["aero"]["node_channels"] == ["AB1N003Alpha", "AB2N001Cl"] + nodal
+    assert any(d.value == "Vindx" and "no openfloat counterpart" in d.reason for d in ctx.record.dropped)
