@@ -261,15 +261,20 @@ def _has_full_members(hd) -> bool:
 
 
 def _refuse_mcf(hd):
-    """MacCamy-Fuchs members (a column ...MCF in a coefficient table, v5) are refused when switched on."""
-    simple = titled_row(hd, "SIMPLE", exclude=("RECTANGULAR",))
-    if simple is None:
-        return
-    for col, v in simple.rows[0].values.items():
-        if "mcf" in col.lower() and v:
-            raise hd.unsupported(col, v, "0/FALSE (no MacCamy-Fuchs correction)") if hd.has(col) else \
-                DataFileError(f"{col} is not supported", file=str(hd.path), line=simple.rows[0].line, key=col, value=v,
-                              expected="0/FALSE (no MacCamy-Fuchs correction)")
+    """MacCamy-Fuchs members (an ...MCF column of the simple, depth-based or member-based coefficient table,
+    HydroDyn v4+) are refused when switched on."""
+    from .hydrodyn_tables import counted_table
+
+    tables = [titled_row(hd, "SIMPLE", exclude=("RECTANGULAR",))]
+    for key in ("NCoefDpthCyl", "NCoefDpth", "NCoefMembersCyl", "NCoefMembers"):
+        if hd.has(key):
+            tables.append(counted_table(hd, key))
+    for table in tables:
+        for row in (table.rows if table is not None else []):
+            for col, v in row.values.items():
+                if "mcf" in col.lower() and v:
+                    raise DataFileError(f"{col} (MacCamy-Fuchs correction) is not supported", file=str(hd.path),
+                                        line=row.line, key=col, value=v, expected="0/FALSE (no MacCamy-Fuchs)")
 
 
 def _drop_outputs(ctx, hd):

@@ -341,3 +341,11 @@ def test_shared_joint_end_faces_cancel_or_are_refused(tmp_path):
     with pytest.raises(UnsupportedInput) as e:
         _map(tmp_path, text)
     assert e.value.key == "JointAxID" and "net end area" in str(e.value)
+
+
+def test_maccamy_fuchs_member_flag_is_refused(tmp_path):
+    text = hydrodyn_text(members=["1 1 2 1 1 1 0 1.0 3 1 FALSE"], member_coef_rows=["1 0.7 0.7 0.9 0.9 1 1 TRUE"])
+    text = text.replace("MemberCp1 MemberCp2", "MemberCp1 MemberCp2 MemberMCF")
+    with pytest.raises(DataFileError) as e:
+        _map(tmp_path, text)
+    assert e.value.key == "MemberMCF" and e.value.line == _line_of(text, "1 0.7 0.7 0.9 0.9 1 1 TRUE")
