@@ -172,9 +172,14 @@ def _unknown_columns(path, header, units_known, rows, section, what):
 
 
 # ------------------------------------------------------------------------------------------- MAP++
-_MAP_TYPE_COLS = ("LineType", "Diam", "MassDenInAir", "MassDen", "EA", "CB", "CIntDamp", "Ca", "Cdn", "Cdt")
-_MAP_NODE_COLS = ("ID", "Node", "Attachment", "Type", "X", "Y", "Z", "M", "B", "FX", "FY", "FZ")
-_MAP_LINE_COLS = ("ID", "Line", "LineType", "UnstrLen", "NodeAnch", "NodeFair", "Flags")
+# columns the readers know (by header name; moordyn_input._col aliases), per table
+_TYPE_COLS = ("Name", "LineType", "TypeName", "ID", "Diam", "D", "MassDen", "MassDenInAir", "Mass/m",
+              "MassDensity", "Mass", "EA", "BA/-zeta", "BA", "CIntDamp", "EI", "Cd", "Cdn", "Ca", "Can", "CdAx",
+              "Cdt", "CaAx", "Cat", "CB")
+_POINT_COLS = ("ID", "Node", "Point", "Connection", "Attachment", "Type", "X", "Y", "Z", "M", "Mass", "V",
+               "Volume", "B", "FX", "FY", "FZ", "CdA", "CA", "Ca")
+_LINE_COLS = ("ID", "Line", "LineType", "Type", "AttachA", "NodeAnch", "EndA", "AttachB", "NodeFair", "EndB",
+              "UnstrLen", "Length", "NumSegs", "NSegs", "Outputs", "Flags", "LineOutputs", "Flags/Outputs")
 _MAP_SOLVER = ("inner_ftol", "inner_gtol", "inner_xtol", "inner_max_its", "outer_tol", "outer_max_its",
                "outer_epsilon", "outer_bd", "outer_cd", "outer_fd", "pg_cooked", "krylov_accelerator", "powell")
 _MAP_LM = ("integration_dt", "kb_default", "cb_default")
@@ -213,7 +218,7 @@ def _map_map(ctx: FstContext, path: Path, deck: dict) -> None:
     file = str(path)
     # line dictionary: the hydrodynamic columns only serve MAP++'s lumped-mass option
     header, _, rows = parse_table(sec.get("line_types", []), file=file, section="LINE DICTIONARY")
-    _unknown_columns(path, header, _MAP_TYPE_COLS, rows, "LINE DICTIONARY", "MAP++ line-dictionary")
+    _unknown_columns(path, header, _TYPE_COLS, rows, "LINE DICTIONARY", "MAP++ line-dictionary")
     for lineno, t in rows:
         vals = {h: t[j] for j, h in enumerate(header) if h.lower() in ("cintdamp", "ca", "cdn", "cdt") and j < len(t)}
         if any(_number(v) not in (0.0, None) for v in vals.values()):
@@ -221,7 +226,7 @@ def _map_map(ctx: FstContext, path: Path, deck: dict) -> None:
                      "used only by MAP++'s lumped-mass option (lm_model); the quasi-static solution (MAP++'s "
                      "default, and openfloat's quasi_static model) has no line dynamics", significant=False)
     header, _, rows = parse_table(sec.get("points", []), file=file, section="NODE PROPERTIES")
-    _unknown_columns(path, header, _MAP_NODE_COLS, rows, "NODE PROPERTIES", "MAP++ node")
+    _unknown_columns(path, header, _POINT_COLS, rows, "NODE PROPERTIES", "MAP++ node")
     # options
     opts = []
     for lineno, t in sec.get("options", []):
@@ -255,7 +260,7 @@ def _map_map(ctx: FstContext, path: Path, deck: dict) -> None:
     # line flags: outputs, failures, and the flags that change the line model
     n_base, n_rep = _map_repeat_count(sec)
     header, _, rows = parse_table(sec.get("lines", []), file=file, section="LINE PROPERTIES")
-    _unknown_columns(path, header, _MAP_LINE_COLS, rows, "LINE PROPERTIES", "MAP++ line")
+    _unknown_columns(path, header, _LINE_COLS, rows, "LINE PROPERTIES", "MAP++ line")
     c_f = _index(header, "Flags")
     for lineno, t in rows:
         for flag, arg in (_map_flags(t[c_f:]) if c_f is not None else []):
@@ -285,13 +290,6 @@ def _map_map(ctx: FstContext, path: Path, deck: dict) -> None:
 
 
 # ----------------------------------------------------------------------------------------- MoorDyn
-_MD_TYPE_COLS = ("Name", "LineType", "TypeName", "ID", "Diam", "D", "MassDen", "MassDenInAir", "Mass/m",
-                 "MassDensity", "Mass", "EA", "BA/-zeta", "BA", "EI", "Cd", "Cdn", "Ca", "Can", "CdAx", "Cdt",
-                 "CaAx", "Cat", "Cl", "dF", "cF")
-_MD_POINT_COLS = ("ID", "Node", "Point", "Connection", "Attachment", "Type", "X", "Y", "Z", "M", "Mass", "V",
-                  "Volume", "FX", "FY", "FZ", "CdA", "CA", "Ca")
-_MD_LINE_COLS = ("ID", "Line", "LineType", "Type", "AttachA", "NodeAnch", "EndA", "AttachB", "NodeFair", "EndB",
-                 "UnstrLen", "Length", "NumSegs", "NSegs", "Outputs", "Flags", "LineOutputs", "Flags/Outputs")
 # line output-file letters (MoorDyn.f90, OutFlagList of a line: one file per line with these quantities)
 _MD_LINE_OUT = {"v": "node velocities", "U": "water velocities", "D": "drag forces", "b": "seabed contact forces",
                 "V": "VIV forces", "W": "node weights/buoyancy", "K": "curvatures", "t": "segment tensions",
@@ -363,7 +361,7 @@ def _map_moordyn(ctx: FstContext, path: Path, deck: dict) -> None:
     # line types: visco-elastic / non-linear entries and columns openfloat does not model
     header, _, rows = parse_table(sec.get("line_types", []), file=file, section="LINE TYPES")
     clean = [h for h in header if not h.startswith("(")]
-    _unknown_columns(path, header, _MD_TYPE_COLS, rows, "LINE TYPES", "MoorDyn line-type")
+    _unknown_columns(path, header, _TYPE_COLS + ("Cl", "dF", "cF"), rows, "LINE TYPES", "MoorDyn line-type")
     for lineno, t in rows:
         for col in ("EA", "BA/-zeta", "BA", "EI"):
             j = _index(clean, col)
@@ -379,7 +377,7 @@ def _map_moordyn(ctx: FstContext, path: Path, deck: dict) -> None:
                                    message="vortex-induced vibration (Cl) is not supported")
     # points: attachments to bodies or to other turbines
     header, _, rows = parse_table(sec.get("points", []), file=file, section="POINTS")
-    _unknown_columns(path, header, _MD_POINT_COLS, rows, "POINTS", "MoorDyn point")
+    _unknown_columns(path, header, _POINT_COLS, rows, "POINTS", "MoorDyn point")
     c_at = _index(header, "Attachment", "Type")
     for lineno, t in rows:
         word = t[c_at] if c_at is not None and c_at < len(t) else ""
@@ -392,7 +390,7 @@ def _map_moordyn(ctx: FstContext, path: Path, deck: dict) -> None:
                                               else "a second turbine (FAST.Farm) is not supported"))
     # lines: ends on rods, line output files
     header, _, rows = parse_table(sec.get("lines", []), file=file, section="LINES")
-    _unknown_columns(path, header, _MD_LINE_COLS, rows, "LINES", "MoorDyn line")
+    _unknown_columns(path, header, _LINE_COLS, rows, "LINES", "MoorDyn line")
     c_a, c_b = _index(header, "AttachA", "NodeAnch", "EndA"), _index(header, "AttachB", "NodeFair", "EndB")
     c_o = _index(header, "Outputs", "Flags", "LineOutputs", "Flags/Outputs")
     node_lines: dict[int, Source] = {}

@@ -464,6 +464,23 @@ def test_moordyn_failure_table_with_and_without_fail_id(tmp_path, table):
     assert any("FAILURE table (1 events)" in n for n in ctx.record.notes)
 
 
+def test_a_table_column_openfloat_does_not_read_must_be_zero(tmp_path):
+    text = _MD_V2.format(**_V2).replace("CdA   CA\n", "CdA   CA   Foo\n").replace(
+        "-14.000     0    0    0    0\n", "-14.000     0    0    0    0    3.5\n")
+    with pytest.raises(UnsupportedInput) as e:
+        _synthetic(tmp_path, text, depth=200.0)
+    assert (e.value.key, e.value.line, e.value.value) == ("POINTS Foo", 10, "3.5")
+    ok = _MD_V2.format(**_V2).replace("CdA   CA\n", "CdA   CA   Foo\n").replace(
+        "-14.000     0    0    0    0\n", "-14.000     0    0    0    0    0\n")
+    _synthetic(tmp_path, ok, depth=200.0)
+
+
+def test_map_header_aliases_of_the_reader_are_not_unknown_columns(tmp_path):
+    text = _MAP_ONE_LINE.format(flags="tension_fair", options="repeat 120 240").replace("MassDenInAir", "Mass/m")
+    _, deck, _ = _synthetic(tmp_path, text, kind="map", depth=320.0)
+    assert deck["mooring"]["model"] == "quasi_static"
+
+
 def test_moordyn_vortex_columns_at_zero_are_accepted(tmp_path):
     ctx, deck, _ = _v2(tmp_path, type_extra_head="Cl dF cF", type_extra_unit="(-) (-) (-)", type_extra="0 0 0")
     assert deck["mooring"]["model"] == "lumped_mass"
