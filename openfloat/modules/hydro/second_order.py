@@ -271,6 +271,7 @@ class SecondOrderLoads:
                     yield allr, allr, (lambda dof, r=None: Q[:, :, dof] if r is None else Q[r, :, dof])
 
             n_kept = 0
+            f_top = 0.0
             for rows, cols, block in blocks():
                 step = max(1, _CHUNK // max(1, cols.size))
                 for r0 in range(0, rows.size, step):
@@ -283,6 +284,8 @@ class SecondOrderLoads:
                     keep = (f >= lo * (1 - 1e-12)) & (f <= hi * (1 + 1e-12))
                     prod = np.where(keep, prod, 0.0)
                     n_kept += int(keep.sum())
+                    if keep.any():
+                        f_top = max(f_top, float(f[keep].max()))
                     if wrap:
                         idx = ((m[r][:, None] + sign * m[cols][None, :]) % N).ravel()
                     for i in range(n):
@@ -301,8 +304,18 @@ class SecondOrderLoads:
                                 E = np.exp(1j * np.outer(t_grid[a0:a0 + 2048], fl))
                                 out[a0:a0 + 2048, i] += (E @ Mf).real
             kept["difference_pairs" if sign < 0 else "sum_pairs"] = n_kept
+            kept["omega_top"] = max(kept.get("omega_top", 0.0), f_top)
         if wrap:
             out = (np.fft.ifft(spec, axis=0) * N).real
+        # linear interpolation between samples: amplitude error <= (W dt)^2 / 8 at the highest kept frequency W
+        kept["interpolation_error_bound"] = (kept["omega_top"] * dts) ** 2 / 8.0
+        if kept["interpolation_error_bound"] > 0.01:
+            import warnings
+
+            warnings.warn(f"second-order load series sampled every {dts:.3g} s: linear interpolation loses up to "
+                          f"{100 * kept['interpolation_error_bound']:.1f} % of the amplitude at "
+                          f"{kept['omega_top']:.3g} rad/s (use a smaller hydro.second_order.wave_dt or a lower "
+                          "sum_omega_max)", stacklevel=2)
         info = {"samples": N, "dt": dts, "periodic": wrap, "components": int(w.size),
                 "init_seconds": round(time.perf_counter() - t0, 4), **kept}
         return cls(dt=float(dts), wrap=bool(wrap), series=np.ascontiguousarray(out), mean=mean, info=info)

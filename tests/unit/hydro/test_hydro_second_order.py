@@ -165,6 +165,7 @@ def test_cut_offs():
     cf = 2 * np.real(c[0] * np.conj(c[1]) * Qd[2, 1, 0, 0][None, :] * np.exp(1j * 0.3 * t)[:, None])
     assert np.all(L.mean == 0) and np.abs(L.series - cf).max() < 1e-12 * np.abs(cf).max()
     L = SecondOrderLoads.from_components(sum=(wt, ZERO, Qs), sum_cutoff=(1.4, 1.6), **kw)          # keep w1 + w2 only
+    assert L.info["omega_top"] == pytest.approx(1.5)
     cf = 2 * np.real(c[0] * c[1] * Qs[2, 1, 0, 0][None, :] * np.exp(1j * 1.5 * t)[:, None])
     assert np.abs(L.series - cf).max() < 1e-12 * np.abs(cf).max()
 
@@ -183,7 +184,7 @@ def test_several_headings_and_off_grid_frequencies_vs_the_direct_double_sum():
     ph = rng.uniform(-np.pi, np.pi, w.size)
     k = w ** 2 / G
     kw = dict(omega=w, amplitude=a, phase=ph, heading=b, wavenumber=k, rest_xy=(5.0, 2.0))
-    L = SecondOrderLoads.from_components(dt=0.1, t_max=50.0, diff=(wt, bt, Qd), sum=(wt, bt, Qs), **kw)
+    L = SecondOrderLoads.from_components(dt=0.05, t_max=50.0, diff=(wt, bt, Qd), sum=(wt, bt, Qs), **kw)
     assert L.wrap
     t = np.arange(0, L.series.shape[0], 37) * L.dt
     Qdc = qtf_on_components(wt, bt, Qd, omega=w, heading=b)
@@ -202,6 +203,16 @@ def test_several_headings_and_off_grid_frequencies_vs_the_direct_double_sum():
     ref2 = second_order_direct(t2, Q_diff=qtf_on_components(wt, bt, Qd, omega=w2, heading=kw2["heading"]),
                                Q_sum=qtf_on_components(wt, bt, Qs, omega=w2, heading=kw2["heading"]), **kw2)
     assert np.abs(L2.series - ref2).max() < 1e-12 * np.abs(ref2).max()
+
+
+def test_coarse_sampling_of_the_sum_frequencies_is_warned_about():
+    w, a, ph, b, k = _bichromatic(0.0)
+    wt = np.array([0.3, 0.6, 0.9, 1.2])
+    kw = dict(omega=w, amplitude=a, phase=ph, heading=b, wavenumber=k, t_max=50.0,
+              sum=(wt, ZERO, _hermitian(4, 1, kind="sum")))
+    with pytest.warns(UserWarning, match="wave_dt"):
+        L = SecondOrderLoads.from_components(dt=0.5, **kw)        # 1.8 rad/s sampled every 0.5 s: 10 %
+    assert L.info["interpolation_error_bound"] == pytest.approx((1.8 * L.dt) ** 2 / 8)
 
 
 def test_heading_outside_a_one_heading_table_is_an_error():
