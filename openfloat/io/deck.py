@@ -78,6 +78,9 @@ OUTPUTS = {
 
 TOP = {
     "openfloat": Field("int", minimum=1, description="deck format version"),
+    "openfast": Field("path", default=None,
+                      description="OpenFAST .fst this deck is built on: imported first, then this deck's keys "
+                                  "override it (nested mappings key by key; a section set to null removes it)"),
     "name": Field("str", default="", description="case name"),
     "description": Field("str", default="", description="free text"),
     "simulation": Field("section", schema=SIMULATION, description="time stepping"),
@@ -120,16 +123,25 @@ def _path_resolver(deck_file: Path):
 
 def load_deck(path: str | Path, overrides: dict | None = None) -> Deck:
     """Read, validate and resolve a deck; ``overrides`` is a nested dict merged over the YAML.
-    An OpenFAST ``.fst`` is imported (:mod:`openfloat.io.openfast_deck`) and validated the same way."""
+    An OpenFAST ``.fst`` is imported (:mod:`openfloat.io.openfast_deck`) and validated the same way; a
+    YAML deck with an ``openfast: CASE.fst`` key takes that imported deck as its base and overrides it
+    (:func:`openfloat.io.openfast_deck.fst.import_as_base`)."""
     path = Path(path).resolve()
     if path.suffix.lower() == ".fst":
         from openfloat.io.openfast_deck.fst import load_openfast_deck
 
         return load_openfast_deck(path, overrides=overrides)
     raw, lines = load_yaml_with_lines(path)
+    imported = None
+    if isinstance(raw, dict) and "openfast" in raw:     # a YAML deck built on an OpenFAST deck
+        from openfloat.io.openfast_deck.fst import import_as_base
+
+        raw, imported = import_as_base(raw, path, lines)
     if overrides:
         raw = merge(copy.deepcopy(raw), overrides)
-    return validate_deck(raw, path, lines)
+    deck = validate_deck(raw, path, lines)
+    deck.imported = imported
+    return deck
 
 
 def validate_deck(raw: dict, path: Path, lines: dict | None = None) -> Deck:

@@ -276,6 +276,38 @@ def load_openfast_deck(path: str | Path, *, overrides: dict | None = None, optio
     return deck
 
 
+def import_as_base(raw: dict, deck_file: Path, lines: dict | None = None) -> tuple[dict, ImportedDeck]:
+    """A YAML deck whose ``openfast`` key names an OpenFAST .fst takes the imported deck as its base: the
+    YAML's other keys are merged over it (nested mappings key by key), and a section set to ``null``
+    removes the imported one (e.g. ``aero: null`` for a parked, wind-free variant of an operating deck).
+    The path is relative to the YAML deck or starts with ``{reference}``."""
+    import copy
+
+    from openfloat.core.paths import reference_root
+    from openfloat.io.deck import merge
+
+    name = raw["openfast"]
+    if not isinstance(name, str) or not name:
+        raise DeckError("not a file name", file=str(deck_file), key="openfast",
+                        line=(lines or {}).get("openfast"), value=name, expected="the path of an OpenFAST .fst")
+    if name.startswith("{reference}"):
+        fst = reference_root() / name[len("{reference}"):].lstrip("/\\")
+    else:
+        fst = Path(name) if Path(name).is_absolute() else deck_file.parent / name
+    if not fst.is_file():
+        raise DeckError("OpenFAST deck not found", file=str(deck_file), key="openfast",
+                        line=(lines or {}).get("openfast"), value=str(fst), expected="an existing .fst file")
+    imp = import_fst(fst)
+    base = copy.deepcopy(imp.raw)
+    over = {k: v for k, v in raw.items() if k != "openfast"}
+    removed = [k for k, v in over.items() if v is None]
+    merged = merge(base, {k: v for k, v in over.items() if v is not None})
+    for k in removed:
+        merged.pop(k, None)
+    merged["openfast"] = str(fst)
+    return merged, imp
+
+
 def _located(exc: DeckError, imp: ImportedDeck) -> DeckError:
     """The schema's error re-addressed to the OpenFAST file and line the value came from."""
     if not exc.key:
@@ -287,4 +319,4 @@ def _located(exc: DeckError, imp: ImportedDeck) -> DeckError:
                      value=exc.value, expected=exc.expected)
 
 
-__all__ = ["ImportedDeck", "import_fst", "load_openfast_deck", "UnsupportedInput"]
+__all__ = ["ImportedDeck", "import_fst", "import_as_base", "load_openfast_deck", "UnsupportedInput"]
