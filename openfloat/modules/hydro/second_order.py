@@ -300,9 +300,10 @@ class SecondOrderLoads:
                             Mf = M.ravel()
                             nz = Mf != 0
                             fl, Mf = fl[nz], Mf[nz]
-                            for a0 in range(0, N, 2048):
-                                E = np.exp(1j * np.outer(t_grid[a0:a0 + 2048], fl))
-                                out[a0:a0 + 2048, i] += (E @ Mf).real
+                            tc = max(1, 2_000_000 // max(1, fl.size))     # ~32 MB of phasors per chunk
+                            for a0 in range(0, N, tc):
+                                E = np.exp(1j * np.outer(t_grid[a0:a0 + tc], fl))
+                                out[a0:a0 + tc, i] += (E @ Mf).real
             kept["difference_pairs" if sign < 0 else "sum_pairs"] = n_kept
             kept["omega_top"] = max(kept.get("omega_top", 0.0), f_top)
         if wrap:
