@@ -9,7 +9,7 @@ frozen frequency w is that of
 (state matrix [[0, I], [-M^-1 K, -M^-1 D]]). Each mode is followed as a fixed point in w, as a
 wet-mode analysis does (e.g. Newman 1977, sec. 6.17; Jonkman 2007, NREL/TP-500-41958 ch. 3):
 start from the eigenpairs at A_inf, then w_{k+1} = |lambda_j(w_k)| for the eigenvalue j whose
-displacement shape matches the mode best (modal assurance criterion), until
+displacement shape matches the mode best (mass-weighted modal assurance criterion), until
 |w_{k+1} - w_k| <= tol w_k. The result: undamped natural frequency |lambda| / 2 pi, damping
 ratio -Re(lambda) / |lambda| (radiation damping B(w_n) and the model's linear damping, coupled),
 label = DOF with the largest kinetic-energy share M_ii |phi_i|^2.
@@ -48,10 +48,14 @@ class WetMode(Mode):
                 "label": self.label}
 
 
-def _mac(phi: np.ndarray, vec: np.ndarray) -> np.ndarray:
-    """Modal assurance criterion of phi (m,) against the columns of vec (m, k)."""
-    num = np.abs(vec.conj().T @ phi) ** 2
-    den = np.sum(np.abs(vec) ** 2, axis=0) * np.vdot(phi, phi).real
+def _mac(phi: np.ndarray, vec: np.ndarray, W: np.ndarray | None = None) -> np.ndarray:
+    """Modal assurance criterion of phi (m,) against the columns of vec (m, k), weighted by the
+    (mass) matrix W: |phi^H W v|^2 / ((phi^H W phi)(v^H W v)). The mass weighting makes modes of
+    mixed units distinguishable (a TLP pitch mode is mostly surge in metres, yet M-orthogonal to
+    the surge mode)."""
+    W = np.eye(phi.size) if W is None else W
+    num = np.abs(vec.conj().T @ (W @ phi)) ** 2
+    den = np.einsum("ik,ij,jk->k", vec.conj(), W, vec).real * np.vdot(phi, W @ phi).real
     return num / np.where(den > 0, den, np.inf)
 
 
@@ -99,42 +103,66 @@ def wet_modes(M0, K, D, hydro, *, J=None, enabled=None, labels=None, tol: float 
     def oscillatory(lam):
         return (np.abs(lam) > zero_tol * scale) & (lam.imag > 1e-12 * np.abs(lam))
 
-    out: list[WetMode] = []
+    def track(phi, w):
+        """Fixed point in w for the mode with shape phi: (lambda, shape, iterations, converged)."""
+        lk = None
+        for it in range(1, max_iter + 1):
+            lam, vec, Mw = solve(w)
+            ok = oscillatory(lam)
+            if not ok.any():
+                return lk, phi, it, False
+            # mass-weighted MAC with the current M(w): modes of mixed units (a TLP pitch mode is
+            # mostly surge in metres) stay apart, as they are M-orthogonal
+            j = int(np.argmax(np.where(ok, _mac(phi, vec, 0.5 * (Mw + Mw.T)), -1.0)))
+            lk, phi = lam[j], vec[:, j]
+            w_new = abs(lk)
+            if abs(w_new - w) <= tol * w:
+                return lk, phi, it, True
+            w = w_new
+        return lk, phi, max_iter, False
+
+    raw = []
     for k in np.flatnonzero(oscillatory(lam0)):
-        phi, lk = vec0[:, k], lam0[k]
-        w = abs(lk)
-        it, converged, Mw = 0, not freq_dep, None
-        if freq_dep:
-            for it in range(1, max_iter + 1):
-                lam, vec, Mw = solve(w)
-                ok = oscillatory(lam)
-                if not ok.any():
-                    break
-                j = int(np.argmax(np.where(ok, _mac(phi, vec), -1.0)))
-                lk, phi = lam[j], vec[:, j]
-                w_new = abs(lk)
-                done = abs(w_new - w) <= tol * w
-                w = w_new
-                if done:
-                    converged = True
-                    break
-        if Mw is None:
-            Mw = matrices(w if freq_dep else None)[0]
-        m_diag = np.abs(np.diag(Mw))
-        e = m_diag * np.abs(phi) ** 2
-        share = e / e.sum() if e.sum() > 0 else e
-        full = np.zeros(n, complex)
-        full[idx] = phi / phi[np.argmax(np.abs(phi))]
-        wn = abs(lk)
-        mode = WetMode(wn / (2 * math.pi), abs(lk.imag) / (2 * math.pi), float(-lk.real / wn),
-                       labels[idx[int(np.argmax(share))]],
-                       {labels[i]: float(s) for i, s in zip(idx, share)}, complex(lk), full,
-                       iterations=it, converged=converged, added_mass="A(w_n)" if freq_dep else "A_inf")
-        # two starting modes that converged onto the same mode (degenerate pairs): keep one
-        if any(abs(o.frequency_hz - mode.frequency_hz) <= 10 * tol * mode.frequency_hz
-               and _mac(o.shape[idx], full[idx, None])[0] > 0.999 for o in out):
-            continue
-        out.append(mode)
+        lk, phi, it, conv = (lam0[k], vec0[:, k], 0, True) if not freq_dep else track(vec0[:, k], abs(lam0[k]))
+        if lk is None:
+            lk, phi, conv = lam0[k], vec0[:, k], False
+        raw.append([abs(lk), lk, phi, it, conv, vec0[:, k]])
+    # starting modes that converged to the same frequency (degenerate pairs such as surge/sway of a
+    # symmetric platform, whose eigenvectors are any combination): the cluster takes as many distinct
+    # eigenvalues of M(w_c) as it has members, the nearest to w_c
+    raw.sort(key=lambda r: r[0])
+    out: list[WetMode] = []
+    c0 = 0
+    while c0 < len(raw):
+        c1 = c0 + 1
+        while c1 < len(raw) and raw[c1][0] - raw[c0][0] <= 1e-6 * raw[c0][0]:
+            c1 += 1
+        group = raw[c0:c1]
+        if len(group) > 1 and freq_dep:
+            wc = float(np.mean([g[0] for g in group]))
+            lam, vec, _ = solve(wc)
+            cand = np.flatnonzero(oscillatory(lam))
+            cand = cand[np.argsort(np.abs(np.abs(lam[cand]) - wc))][: len(group)]
+            # within the (near-)degenerate subspace, the combination closest to each starting shape
+            # (the A_inf eigenvectors, e.g. pure surge and pure sway)
+            V = vec[:, cand]
+            P = np.column_stack([g[5] for g in group])
+            coef = np.linalg.lstsq(V, P, rcond=None)[0]
+            for c, (g, jj) in enumerate(zip(group, cand)):
+                g[1], g[2] = lam[jj], V @ coef[:, c]
+                g[4] = g[4] and abs(abs(lam[jj]) - wc) <= 1e-4 * wc
+        for _, lk, phi, it, conv, _start in group:
+            Mw = matrices(abs(lk) if freq_dep else None)[0]
+            e = np.abs(np.diag(Mw)) * np.abs(phi) ** 2
+            share = e / e.sum() if e.sum() > 0 else e
+            full = np.zeros(n, complex)
+            full[idx] = phi / phi[np.argmax(np.abs(phi))]
+            wn = abs(lk)
+            out.append(WetMode(wn / (2 * math.pi), abs(lk.imag) / (2 * math.pi), float(-lk.real / wn),
+                               labels[idx[int(np.argmax(share))]],
+                               {labels[i]: float(s) for i, s in zip(idx, share)}, complex(lk), full,
+                               iterations=it, converged=conv, added_mass="A(w_n)" if freq_dep else "A_inf"))
+        c0 = c1
     # non-oscillatory (overdamped) eigenvalues: no frequency to iterate on, reported at A_inf as
     # modal_analysis does (damping ratio 1, or -1 if unstable)
     Mi = matrices(None)[0]

@@ -114,3 +114,49 @@ def test_overdamped_dof_is_reported_not_dropped():
     # the two real eigenvalues of the overdamped heave: their product is k / m
     assert heave[0].eigenvalue.real * heave[1].eigenvalue.real == pytest.approx(K[2, 2] / (M0[2, 2] + 1.0), rel=1e-9)
     assert [m.label for m in modes].count("surge") == 1
+
+
+def _symmetric_hydro():
+    """Axisymmetric hull: surge = sway, roll = pitch, surge-pitch / sway-roll coupled, all varying with w."""
+    A = np.zeros((W_TAB.size, 6, 6))
+    for i in range(6):
+        A[:, i, i] = 1.0
+    A[:, 0, 0] = A[:, 1, 1] = 9.0e6 + 2.0e7 * W_TAB
+    A[:, 3, 3] = A[:, 4, 4] = 2.0e9 - 1.0e8 * W_TAB
+    A[:, 0, 4] = A[:, 4, 0] = -5.0e7 * (1 + 0.3 * W_TAB)
+    A[:, 1, 3] = A[:, 3, 1] = 5.0e7 * (1 + 0.3 * W_TAB)
+    return HydroCoefficients(W_TAB, A, np.zeros_like(A), A[-1].copy(), None, None, None, True)
+
+
+def test_degenerate_pairs_and_mixed_units():
+    """Symmetric platform, centre of mass 20 m below the reference point: surge/sway and pitch/roll
+    are degenerate pairs and the pitch mode is mostly surge in metres. Every mode must be found once,
+    labelled by its own DOF, at the roots of det(K - w^2 M(w)) of the surge-pitch block (the tracking
+    uses the M(w)-weighted MAC and resolves each degenerate pair onto its starting shapes)."""
+    m, inertia, h = 1.0e7, 1.0e10, -20.0
+    M0, K = np.eye(6), np.eye(6)
+    M0[np.ix_([0, 4], [0, 4])] = [[m, m * h], [m * h, inertia]]
+    M0[np.ix_([1, 3], [1, 3])] = [[m, -m * h], [-m * h, inertia]]
+    K[0, 0] = K[1, 1] = 1.0e5
+    K[3, 3] = K[4, 4] = 5.0e9
+    en = np.zeros(6, bool)
+    en[[0, 1, 3, 4]] = True
+    hyd = _symmetric_hydro()
+    modes = wet_modes(M0, K, np.zeros((6, 6)), hyd, enabled=en, labels=("surge", "sway", "heave", "roll", "pitch", "yaw"))
+    assert sorted(md.label for md in modes) == ["pitch", "roll", "surge", "sway"]
+    assert all(md.converged for md in modes)
+
+    def det(w):
+        Mw = (M0 + hyd.added_mass(w)[0])[np.ix_([0, 4], [0, 4])]
+        return np.linalg.det(K[np.ix_([0, 4], [0, 4])] - w**2 * Mw)
+
+    grid = np.linspace(0.01, 3.0, 30000)
+    d = np.array([det(w) for w in grid])
+    roots = [brentq(det, grid[i], grid[i + 1], xtol=1e-14) / (2 * math.pi)
+             for i in np.flatnonzero(np.sign(d[:-1]) != np.sign(d[1:]))]
+    assert len(roots) == 2
+    by = {md.label: md.frequency_hz for md in modes}
+    for lab, f in (("surge", roots[0]), ("sway", roots[0]), ("pitch", roots[1]), ("roll", roots[1])):
+        assert by[lab] == pytest.approx(f, rel=1e-7), lab
+    pitch = next(md for md in modes if md.label == "pitch")
+    assert abs(pitch.shape[0]) > 5 * abs(pitch.shape[4])          # mostly surge in metres
