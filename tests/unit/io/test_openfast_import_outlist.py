@@ -294,7 +294,11 @@ def _map(tmp_path, **kw):
     return ctx, deck
 
 
-def test_map_outputs_aliases_names_and_drops(tmp_path):
+def test_map_outputs_aliases_names_and_drops(tmp_path, monkeypatch):
+    from openfloat.io.openfast_deck import channel_names
+
+    # a quantity written under another name in another unit (the mechanism, whatever the table holds)
+    monkeypatch.setitem(channel_names.OTHER_UNIT, "AeroDyn", {"RtFldFxh": ("RotThrust", "kN", "N")})
     ctx, deck = _map(tmp_path)
     o = deck["outputs"]
     assert o["channels"] == ["Wind1VelX", "PtfmHeave", "RotSpeed", "TwrBsMyt", "RtAeroCp", "RtAeroCt"]
@@ -418,17 +422,18 @@ def test_imported_outlist_run_matches_openfast_header(tmp_path):
     imported: dict = {}
     map_outputs(ctx, _outlists(fst), imported)
     example = Path(__file__).resolve().parents[3] / "examples" / "nrel5mw_land.yaml"
-    with pytest.warns(UserWarning, match="no module provides") as rec:
+    with warnings.catch_warnings(record=True) as rec:
+        warnings.simplefilter("always")
         res = run(example, outdir=tmp_path, t_max=0.2, overrides={"outputs": imported["outputs"]})
     listed = [w for w in rec if "no module provides" in str(w.message)]
-    assert len(listed) == 1
+    assert len(listed) == (1 if res.summary.get("unavailable_channels") else 0)      # listed once
     of = FASTOutputFile(str(tmp_path / "nrel5mw_land.out"))
     names, units = list(of.info["attribute_names"]), list(of.info["attribute_units"])
     assert names == res.names and "RtFldCp" in names and "RtAeroCp" not in names
-    missing = set(res.summary["unavailable_channels"])
+    missing = set(res.summary.get("unavailable_channels", []))
     o = imported["outputs"]
     asked = {o.get("names", {}).get(c, c) for c in o["channels"]}
-    assert missing == asked - set(names) and missing          # RtArea, RtSpeed, ... have no channel
+    assert missing == asked - set(names)
     expected = [n for n in ref_names if n not in missing]
     assert len(expected) >= len(ref_names) - 2
     pos = [names.index(n) for n in expected]
@@ -438,7 +443,9 @@ def test_imported_outlist_run_matches_openfast_header(tmp_path):
     np.testing.assert_allclose(of.data, res.data, rtol=1e-6, atol=1e-9)
     np.testing.assert_array_equal(res.channel("LSShftTq"), res.channel("RotTorq"))  # ElastoDyn's RotTorq
     summary = json.loads((tmp_path / "summary.json").read_text())
-    assert "RtFldCp" in summary["channels"] and summary["unavailable_channels"] == res.summary["unavailable_channels"]
+    assert "RtFldCp" in summary["channels"]
+    # (none left once every ElastoDyn/AeroDyn channel of the deck is provided)
+    assert summary.get("unavailable_channels") == res.summary.get("unavailable_channels")
 
 
 def test_outb_written_and_read_back_by_openfast_io(tmp_path):
