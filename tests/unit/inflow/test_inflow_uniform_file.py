@@ -98,7 +98,8 @@ def test_uniform_file_model_matches_hand_computed_field(tmp_path, ncol):
     path = _write(tmp_path, rows)
     cfg = {"file": str(path), "reference_height": 90.0, "reference_length": 126.0, "direction_deg": 5.0,
            "upflow_deg": 0.0, "probe": None}
-    field, desc, _ = build_field("uniform_file", cfg, Context(dt=0.01, t_max=20.0, deck_file="", deck_dir=str(tmp_path)))
+    ctx = Context(dt=0.01, t_max=20.0, deck_file="", deck_dir=str(tmp_path))
+    field, desc, _ = build_field("uniform_file", cfg, ctx)
     pts = np.array([[0.0, 0.0, 90.0], [-3.0, 40.0, 150.0], [2.0, -50.0, 30.0]])
     for t in (-1.0, 0.0, 3.7, 10.0, 14.2, 25.0):
         got = field.velocity_at(pts, t)
