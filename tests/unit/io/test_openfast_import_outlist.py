@@ -533,3 +533,19 @@ END
     assert o["names"]["AB1N003Alpha"] == "B1N2Alpha" and "AB1N001AxInd" not in o["names"]
     assert deck["aero"]["node_channels"] == ["AB1N003Alpha", "AB2N001Cl"] + nodal
     assert any(d.value == "Vindx" and "no openfloat counterpart" in d.reason for d in ctx.record.dropped)
+
+
+def test_hydrodyn_outswtch_1_lists_are_not_in_the_main_out(tmp_path):
+    fst, _ = _synthetic_deck(tmp_path)
+    hd = _write(tmp_path / "hd.dat", """\
+             1   OutSwtch       - Output requested channels to: [1=Hydrodyn.out, 2=GlueCode.out, 3=both files]
+---------------------- OUTPUT CHANNELS -----------------------------------------
+HydroFxi
+HydroFzi
+END of output channels and end of file.
+""")
+    ctx = _ctx(fst)
+    deck: dict = {}
+    map_outputs(ctx, [("HydroDyn", read_outlist(ModuleFile.read(hd, "HydroDyn")))], deck)
+    assert deck["outputs"]["channels"] == []
+    assert [d.value for d in ctx.record.dropped if "OutSwtch = 1" in d.reason] == ["HydroFxi", "HydroFzi"]
