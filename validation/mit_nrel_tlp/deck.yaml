@@ -1,41 +1,22 @@
 # MIT/NREL TLP with the NREL 5-MW turbine (rotor parked, flexible tower/blades/drivetrain), 200 m water, still water.
-# Sources: see README.md beside this file. Platform, tendon and WAMIT data are read from the
-# OpenFAST reference deck files under {reference}/mit_nrel_tlp/openfast/ where that is possible.
+# Built on the complete OpenFAST v5 deck of ../shared/reference/mit_nrel_tlp/openfast_fst/ (its README lists every
+# file's source), imported unchanged: ElastoDyn platform/tower/blades, HydroDyn (WAMIT potential flow, the drag-only
+# Morison member D 18 m of the hull, additional damping), MAP++ tendons (8 lines, clockwise repeats as MAP++).
+# This deck only parks the rotor for the free decays: no wind, aero or controller, generator DOF off, rotor at rest,
+# and the coarser step of the earlier hand deck (the decay periods do not depend on it: 0.025 s resolves the
+# 4.5 s pitch mode with 180 steps per period). The hand-written deck this replaces lacked the Morison member
+# (issue 14): surge decay damping ratio 9e-5 then, about 1 % now.
 openfloat: 1
+openfast: "{reference}/mit_nrel_tlp/openfast_fst/mit_tlp_still.fst"
 name: mit_nrel_tlp
-description: MIT/NREL TLP + NREL 5-MW (parked, flexible), still water
+description: MIT/NREL TLP + NREL 5-MW (parked, flexible), still water; OpenFAST deck mit_tlp_still.fst imported
 simulation:
-  dt: 0.025              # s
+  dt: 0.025              # s (the .fst: 0.0125 s)
   t_max: 600.0           # s
-  integrator: generalized_alpha
-  rho_inf: 1.0
-environment:
-  gravity: 9.80665       # m/s^2
-  water_density: 1025.0  # kg/m^3
-  water_depth: 200.0     # m
 structure:
-  model: elastic                       # flexible tower, blades and drivetrain (deck_rigid.yaml: rigid)
-  elastodyn: "{reference}/mit_nrel_tlp/openfast/NRELOffshrBsline5MW_MIT_NREL_TLP_ElastoDyn.dat"
-  blade_files: ["rosco:NREL-5MW/NRELOffshrBsline5MW_Blade.dat"]   # the blade file of the rosco NREL-5MW deck
-  yaw_spring: 9.02832e9                # N m/rad, ServoDyn YawSpr of the NREL 5-MW
-  yaw_damping: 1.916e7                 # N m s/rad, ServoDyn YawDamp
-  dofs: {generator: false}             # rotor parked (no aero in this case)
-  initial: {rotor_speed: 0.0}          # rpm
-hydro:
-  model: potential_flow
-  wamit: "{reference}/mit_nrel_tlp/openfast/HydroData/tlpmit"
-  wamit_ulen: 1.0
-  displaced_volume: 12179.6            # m^3, HydroDyn PtfmVol0
-  hydrostatics: wamit
-  added_mass: wamit_infinite
-  radiation: {method: convolution, t_cut: 60.0}
-mooring:
-  model: tendons
-  tendons:                             # MAP++ file: 8 lines = 1 + 7 repeats at 270 180 90 0 270 180 90 deg, turned clockwise (heading = -angle)
-    - fairlead: [27.0, 0.0, -47.89]
-      anchor: [27.0, 0.0, -200.0]
-      unstretched_length: 151.73       # m
-      ea: 1.5e9                        # N
-      mass_per_length: 116.027         # kg/m in air
-      diameter: 0.127                  # m
-      headings_deg: [0, 90, 180, 270, 0, 90, 180, 270]
+  dofs: {generator: false}         # rotor parked (no aero in this case)
+  initial: {rotor_speed: 0.0}      # rpm (the .fst starts at 12.1 rpm)
+inflow: null
+aero: null
+servo: null
+outputs: {channels: null, names: {}, unavailable: error}
