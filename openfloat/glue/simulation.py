@@ -269,7 +269,8 @@ class Simulation:
         self.channel_names = [names[i] for i in self._select]
         self.names = [rename.get(n.lower(), n) for n in self.channel_names]
         for j, w in enumerate(self.names):
-            if w != self.channel_names[j] and w.lower() in (n.lower() for n in self.channel_names):
+            if w != self.channel_names[j] and any(w.lower() == n.lower() for k, n in enumerate(self.channel_names)
+                                                  if k != j):
                 ch = self.channel_names[j]
                 raise DeckError(f"outputs.names writes '{ch}' as '{w}', the name of another channel written",
                                 file=str(self.deck.file), key=f"outputs.names.{ch}",

@@ -405,6 +405,16 @@ def test_written_name_of_another_channel_is_an_error(tmp_path):
                                                             "names": {"PtfmHeave": "PtfmSurge"}}})
 
 
+def test_written_name_differing_only_in_case_from_its_own_channel_is_allowed(tmp_path):
+    """MoorDyn's OUTPUTS 'FairTen1' for openfloat's FAIRTEN1 (the rosco IEA-15 UMaineSemi deck) is a rename
+    of the channel to its own name in another case, not a clash with another channel."""
+    from openfloat.simulation import run
+
+    r = run(_osc(tmp_path, "case"), t_max=0.1, overrides={"outputs": {"channels": ["PtfmHeave", "PtfmSurge"],
+                                                                      "names": {"PtfmHeave": "PTFMHEAVE"}}})
+    assert "PTFMHEAVE" in r.to_dataframe().columns
+
+
 def test_imported_outlist_run_matches_openfast_header(tmp_path):
     """NREL-5MW.fst's OutLists mapped and run (0.2 s of examples/nrel5mw_land.yaml): the .out that
     openfast_io reads back has OpenFAST v5's channel names and units of the same deck, in its order."""
