@@ -251,12 +251,14 @@ def thrust_load(thrust: float, hub_height: float, *, reference_point=(0.0, 0.0, 
 # operating point
 # --------------------------------------------------------------------------------------------
 def static_equilibrium(sim, *, external_load=None, t: float = 0.0, y0=None, tol: float = 1e-9,
-                       max_iter: int = 30, steps=None) -> OperatingPoint:
+                       max_iter: int = 30, steps=None, rtol: float = 1e-6) -> OperatingPoint:
     """Static equilibrium (v = 0) of the coupled model under a constant external load.
 
     Newton on r(q) = M_eff vdot(q) + J^T F_ext over the enabled DOFs; converged when the
-    Newton step is below ``tol`` (m, rad) in every DOF. Raises DeckError when it does not converge
-    (e.g. no stiffness in an enabled DOF).
+    Newton step is below ``tol`` (m, rad) in every DOF. When the steps stall above ``tol`` (forces
+    with a noise floor, e.g. an iterative mooring solve) the iterate of smallest residual is
+    returned if that residual is below ``rtol`` x the initial one. Raises DeckError when it does
+    not converge (e.g. no stiffness in an enabled DOF).
     """
     st, mod = _structure(sim)
     n = mod.n_dof
@@ -267,12 +269,18 @@ def static_equilibrium(sim, *, external_load=None, t: float = 0.0, y0=None, tol:
     idx = np.flatnonzero(enabled)
     rot = _rot_mask(sim)
     residual = math.inf
+    r_first, best = None, None
     for it in range(1, max_iter + 1):
         vdot = sim.rhs(t, y)[n:]
         M_eff, _ = effective_mass_matrix(sim, t, y, evaluate=False)
         gen = _load_jacobian(sim).T @ F
         r = M_eff @ vdot + gen
         residual = float(np.max(np.abs(r[idx]))) if idx.size else 0.0
+        r_first = residual if r_first is None else r_first
+        if best is None or residual < best[0]:
+            best = (residual, y.copy(), it)
+        elif best[0] <= rtol * max(r_first, 1.0) and residual > 10.0 * best[0]:
+            break       # at the noise floor of the model's forces (e.g. an iterative mooring solve): stop
         h = _default_steps(y, n, rot)[:n] if steps is None else np.asarray(steps, float)[:n]
         Kv = np.zeros((n, n))
         for j in idx:
@@ -300,6 +308,9 @@ def static_equilibrium(sim, *, external_load=None, t: float = 0.0, y0=None, tol:
             M_eff, _ = effective_mass_matrix(sim, t, y, evaluate=False)
             residual = float(np.max(np.abs((M_eff @ vdot + gen)[idx]))) if idx.size else 0.0
             return OperatingPoint(y, F.copy(), _q_rest(sim), residual, it)
+    if best is not None and best[0] <= rtol * max(r_first, 1.0):
+        # the Newton steps stalled above tol at a residual below rtol x the initial one: the best iterate
+        return OperatingPoint(best[1], F.copy(), _q_rest(sim), best[0], best[2])
     raise DeckError(f"static equilibrium did not converge in {max_iter} Newton iterations "
                     f"(residual {residual:.3g} N)", key="external_load", value=F.tolist(),
                     expected="a load the mooring can hold")
