@@ -125,8 +125,9 @@ def _format_value(v) -> str:
     return repr(v) if isinstance(v, float) else str(v)
 
 
-def patch_discon_in(src, dst, overrides: dict, *, absolute_paths: bool = True) -> Path:
-    """Write a copy of DISCON.IN ``src`` to ``dst`` with the values of ``overrides`` replaced.
+def patch_discon_in(src, dst, overrides: dict, *, absolute_paths: bool = True, additions: dict | None = None) -> Path:
+    """Write a copy of DISCON.IN ``src`` to ``dst`` with the values of ``overrides`` replaced and the keys
+    of ``additions`` (absent from ``src``) appended (ROSCO finds its inputs by name, not by line).
 
     With ``absolute_paths`` the file names it references (PerfFileName, OL_Filename, ...) are made
     absolute relative to ``src``'s folder, so the copy works from any folder. Unknown keys raise.
@@ -157,5 +158,9 @@ def patch_discon_in(src, dst, overrides: dict, *, absolute_paths: bool = True) -
                 if new is not None:
                     line = f"{new:<19} ! {comment.strip()}"
         out_lines.append(line)
+    if additions:
+        out_lines.append("!------- added by openfloat (inputs of the installed ROSCO absent from the file) -------")
+        for key, v in additions.items():
+            out_lines.append(f"{_format_value(v):<19} ! {key} - added by openfloat")
     dst.write_text("\n".join(out_lines) + "\n")
     return dst

@@ -82,6 +82,10 @@ DISCON = {
                        description="DISCON.IN keys to replace, e.g. {VS_ControlMode: 1, LoggingLevel: 0} "
                                    "(a patched copy is written next to the run)"),
     "proc_name": Field("str", default="DISCON", description="exported procedure name"),
+    "migrate": Field("choice", choices=("auto", "off"), default="auto",
+                     description="auto: a DISCON.IN written for an older ROSCO than the installed one runs with "
+                                 "ROSCO's own version-update rules applied to a copy (openfloat/io/rosco_migration.py; "
+                                 "announced); off: the file as it is"),
     "extended_interface": Field("bool", default=True,
                                 description="send platform motions in records 1001-1018 (ROSCO Ext_Interface)"),
     "individual_pitch": Field("bool", default=False, description="record 28: individual pitch demands"),
@@ -208,6 +212,7 @@ class DisconConfig:
     proc_name: str
     extended_interface: bool
     individual_pitch: bool
+    migrate: str = "auto"
 
 
 @dataclass(frozen=True)
@@ -315,7 +320,7 @@ def build_servo_config(cfg: dict, *, dt: float, file: str = "") -> ServoConfig:
                             key="servo.discon.overrides", value=d["overrides"])
         discon = DisconConfig(lib, infile, float(d["dt"]) if d["dt"] is not None else float(dt),
                               dict(d["overrides"]), d["proc_name"], bool(d["extended_interface"]),
-                              bool(d["individual_pitch"]))
+                              bool(d["individual_pitch"]), d["migrate"])
     simple = _simple_params(cfg["simple"], file) if model == "simple" else None
     return ServoConfig(model, nb, ctrl_dt, pitch0, baseline, discon, generator, actuator, schedule,
                        bool(cfg["speed_channels"]), simple)

@@ -35,6 +35,8 @@ library keeps its own state inside the loaded copy (not checkpointable).
 
 from __future__ import annotations
 
+import warnings
+
 import copy
 import math
 import shutil
@@ -187,7 +189,16 @@ class ServoModule(Module):
         tmp = Path(tempfile.mkdtemp(prefix="openfloat_servo_"))
         infile = d.infile
         try:
-            if d.overrides:
+            from openfloat.io.rosco_migration import migrate_discon_in, needs_migration
+
+            if d.migrate == "auto" and needs_migration(d.infile):
+                infile, updates = migrate_discon_in(d.infile, tmp / d.infile.name, d.overrides)
+                if updates:
+                    warnings.warn(f"servo: {d.infile} was written for an older ROSCO than the installed one; "
+                                  f"run with ROSCO's version-update rules applied (openfloat.io.rosco_migration): "
+                                  + ", ".join(f"{k} = {v}" for k, v in updates.items())
+                                  + " (servo.discon.migrate: off to run the file as it is)", stacklevel=2)
+            elif d.overrides:
                 from openfloat.io.discon_in import patch_discon_in
 
                 infile = patch_discon_in(d.infile, tmp / d.infile.name, d.overrides)
