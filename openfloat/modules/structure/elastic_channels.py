@@ -38,6 +38,63 @@ TURBINE_CHANNELS = (
 
 ALL_CHANNELS = tuple(PLATFORM_CHANNELS) + TURBINE_CHANNELS
 
+# ElastoDyn load channels (ElastoDyn.f90 CalcOutput, OutListParameters), after ALL_CHANNELS.
+# Frames: ``a`` = rotating low-speed shaft = hub frame (xa along the shaft, za along blade 1 at
+# Azimuth 0), ``p`` = tower top, ``s`` = shaft (not rotating), ``c<k>`` / ``b<k>`` = coned /
+# pitched root frame of blade k, ``b`` of a gage = the local structural frame of its node
+# (structural twist and bending slopes).
+SHAFT_AND_YAW_CHANNELS = (
+    ChannelSpec("LSShftFxa", "kN", "low-speed shaft thrust: force of the rotor on the shaft at the apex, along xa "
+                "(aero + rotor weight and inertia; ElastoDyn's RotThrust)"),
+    ChannelSpec("LSShftFya", "kN", "low-speed shaft shear force along ya (rotating)"),
+    ChannelSpec("LSShftFza", "kN", "low-speed shaft shear force along za (rotating)"),
+    ChannelSpec("LSSTipMya", "kN-m", "low-speed shaft bending moment at the apex about ya (rotating)"),
+    ChannelSpec("LSSTipMza", "kN-m", "low-speed shaft bending moment at the apex about za (rotating)"),
+    ChannelSpec("LSSGagMya", "kN-m", "shaft bending moment at the strain gage (ShftGagL from the apex) about ya"),
+    ChannelSpec("LSSGagMza", "kN-m", "shaft bending moment at the strain gage (ShftGagL from the apex) about za"),
+    ChannelSpec("YawBrFxp", "kN", "yaw-bearing force of nacelle, generator and rotor along xp"),
+    ChannelSpec("YawBrFyp", "kN", "yaw-bearing force along yp"),
+    ChannelSpec("YawBrFzp", "kN", "yaw-bearing axial force along zp (= YawBrFzn)"),
+    ChannelSpec("YawBrMxp", "kN-m", "yaw-bearing roll moment about xp"),
+    ChannelSpec("YawBrMyp", "kN-m", "yaw-bearing pitch moment about yp"),
+    ChannelSpec("YawBrMzp", "kN-m", "yaw-bearing yaw moment about zp (= YawBrMzn)"),
+    ChannelSpec("NcIMURAxs", "deg/s^2", "nacelle angular acceleration about xs"),
+    ChannelSpec("NcIMURAys", "deg/s^2", "nacelle angular (nodding) acceleration about ys"),
+    ChannelSpec("NcIMURAzs", "deg/s^2", "nacelle angular acceleration about zs"),
+    ChannelSpec("TTDspTwst", "deg", "tower-top torsional deflection: 0, no tower torsion (as ElastoDyn)"),
+)
+
+
+def load_channels(n_blades: int, gages: tuple = ()) -> tuple:
+    """ElastoDyn load channels of an ``n_blades`` rotor with blade strain gages ``gages``
+    ((blade 1-based, gage number 1-based) per gage, blade-major): the order
+    elastic_record.record_channels writes them."""
+    specs = list(SHAFT_AND_YAW_CHANNELS)
+    for k in range(1, n_blades + 1):
+        specs += [ChannelSpec(f"RootFxc{k}", "kN", f"blade {k} root out-of-plane shear force along xc{k}"),
+                  ChannelSpec(f"RootFyc{k}", "kN", f"blade {k} root in-plane shear force along yc{k}"),
+                  ChannelSpec(f"RootFzc{k}", "kN", f"blade {k} root axial force along zc{k} (= RootFzb{k})"),
+                  ChannelSpec(f"RootFxb{k}", "kN", f"blade {k} root flapwise shear force along xb{k} (pitched)"),
+                  ChannelSpec(f"RootFyb{k}", "kN", f"blade {k} root edgewise shear force along yb{k} (pitched)"),
+                  ChannelSpec(f"RootMxb{k}", "kN-m", f"blade {k} root edgewise moment about xb{k}"),
+                  ChannelSpec(f"RootMyb{k}", "kN-m", f"blade {k} root flapwise moment about yb{k}"),
+                  ChannelSpec(f"RootMzc{k}", "kN-m", f"blade {k} root pitching moment about zc{k} (= RootMzb{k})"),
+                  ChannelSpec(f"TwstDefl{k}", "deg", f"blade {k} tip torsional deflection: 0, no blade torsion "
+                              "(as ElastoDyn)")]
+    for k in range(2, n_blades + 1):
+        specs += [ChannelSpec(f"RootMxc{k}", "kN-m", f"blade {k} root in-plane moment about xc{k}"),
+                  ChannelSpec(f"RootMyc{k}", "kN-m", f"blade {k} root out-of-plane moment about yc{k}")]
+    for k, gi in gages:
+        specs += [ChannelSpec(f"Spn{gi}MLxb{k}", "kN-m", f"blade {k} local edgewise moment at strain gage {gi}"),
+                  ChannelSpec(f"Spn{gi}MLyb{k}", "kN-m", f"blade {k} local flapwise moment at strain gage {gi}"),
+                  ChannelSpec(f"Spn{gi}MLzb{k}", "kN-m", f"blade {k} local pitching moment at strain gage {gi}")]
+    return tuple(specs)
+
+
+def channel_specs(n_blades: int, gages: tuple = ()) -> tuple:
+    """Every channel of the flexible turbine, in record order."""
+    return ALL_CHANNELS + load_channels(n_blades, gages)
+
 DOF_NAMES_FIXED = ("PtfmSurge", "PtfmSway", "PtfmHeave", "PtfmRoll", "PtfmPitch", "PtfmYaw",
                    "TwFA1", "TwFA2", "TwSS1", "TwSS2", "NacYaw", "GeAz", "DrTr")
 

@@ -34,9 +34,10 @@ _SCAL, _MASS, _REF, _TBASE, _PHIFA, _PHISS, _BINER, _SHAFT = (FP[k] for k in (
     "scalars", "masses", "reference_point", "tower_base", "phi_fa", "phi_ss", "body_inertia", "shaft_axis_n"))
 _O, _R, _JW, _W, _WB, _PPOS, _PJV, _PAB, _PACC, _VD, _XC = (WK[k] for k in (
     "O", "R", "Jw", "W", "WB", "P_pos", "P_Jv", "P_ab", "P_acc", "vdot", "x_cached"))
-_EXTF, _EXTM, _RW, _LTF, _LTM, _LBF, _LBM, _LHF, _LHM, _LNF, _LNM = (WK[k] for k in (
-    "ext_f", "ext_m", "rec_work", "lt_f", "lt_m", "lb_f", "lb_m", "lh_f", "lh_m", "ln_f", "ln_m"))
+_EXTF, _EXTM, _RW, _LTF, _LTM, _LBF, _LBM, _LHF, _LHM, _LNF, _LNM, _PR = (WK[k] for k in (
+    "ext_f", "ext_m", "rec_work", "lt_f", "lt_m", "lb_f", "lb_m", "lh_f", "lh_m", "ln_f", "ln_m", "P_R"))
 _DEG = 180.0 / np.pi          # np.degrees: x * (180 / pi)
+N_BASE = 41                   # channels before the ElastoDyn load channels (elastic_channels.TURBINE_CHANNELS)
 _NAC, _HUB, _NBODY_ROTOR = 1, 3, 4   # body indices (build_params: platform, nacelle, generator, hub)
 
 
@@ -103,9 +104,12 @@ def body_torques(first, last, body_frame, body_inertia, shaft_axis_n, gear_ratio
 
 
 @numba.njit(cache=True)
-def record_channels(x, pitch, fb, ib, wb, out):
-    """Fill ``out`` (41 channels) at state x and blade pitch (kinematics unless cached), with the
-    work vdot and the packed load inputs; refreshes the work point accelerations."""
+def record_channels(x, pitch, fb, ib, wb, gages, gage_l, sw, out):
+    """Fill ``out`` (elastic_channels.channel_specs(N_b, N_gages): the N_BASE channels, then the
+    ElastoDyn load channels) at state x and blade pitch (kinematics unless cached), with the work
+    vdot and the packed load inputs; refreshes the work point accelerations. ``gages`` (N_g, 5):
+    blade, node, cos/sin of the structural twist, element length of each blade strain gage;
+    ``gage_l`` ShftGagL [m]; ``sw`` (>= 18,) scratch."""
     ensure_kinematics(x, pitch, fb, ib, wb)
     n, nt, nb, nbn, npt, nbody = ib[IH_N], ib[IH_NT], ib[IH_NB], ib[IH_NBN], ib[IH_NPT], ib[IH_NBODY]
     t0, b0, top, apex = ib[IH_TOWER0], ib[IH_BLADE0], ib[IH_TOP], ib[IH_APEX]
@@ -164,6 +168,7 @@ def record_channels(x, pitch, fb, ib, wb, out):
                  work, bt)
     for i in range(3):
         cut[3 + i] += bt[i]
+        sw[12 + i] = bt[i]
     for i in range(3):
         out[18 + i] = _dot_col(R, ek.F_P, i, cut[:3]) / 1e3
     for i in range(3):
@@ -198,6 +203,7 @@ def record_channels(x, pitch, fb, ib, wb, out):
     ed.cut_loads(ib[IH_HUB_CM], apex + 1, P_pos[apex], masses, P_pos, P_acc, eF, eM, g, cut)
     for i in range(3):
         tot[i] = cut[3 + i]
+        sw[i] = cut[i]
     ed.cut_loads(b0, npt, P_pos[apex], masses, P_pos, P_acc, eF, eM, g, cut)
     body_torques(_HUB, _NBODY_ROTOR, body_frame, body_inertia, shaft, gear, gen_speed, R, Jw, W, WB, vd,
                  work, bt)
@@ -206,3 +212,80 @@ def record_channels(x, pitch, fb, ib, wb, out):
     out[38] = _dot_col(R, ek.F_S, 0, tot) / 1e3
     out[39] = q[ek.I_FA1] + q[ek.I_FA2]
     out[40] = q[ek.I_SS1] + q[ek.I_SS2]
+    # ---- ElastoDyn load channels (CalcOutput; elastic_channels.load_channels, same order) ----
+    # low-speed shaft at the apex (FrcPRot, MomLPRot) in the rotating hub frame a = H
+    for i in range(3):
+        sw[i] += cut[i]
+    o = N_BASE
+    out[o] = _dot_col(R, ek.F_H, 0, sw) / 1e3
+    out[o + 1] = _dot_col(R, ek.F_H, 1, sw) / 1e3
+    out[o + 2] = _dot_col(R, ek.F_H, 2, sw) / 1e3
+    out[o + 3] = _dot_col(R, ek.F_H, 1, tot) / 1e3
+    out[o + 4] = _dot_col(R, ek.F_H, 2, tot) / 1e3
+    out[o + 5] = out[o + 3] + gage_l * out[o + 2]          # LSSGagMya = LSSTipMya + ShftGagL LSShftFza
+    out[o + 6] = out[o + 4] - gage_l * out[o + 1]          # LSSGagMza = LSSTipMza - ShftGagL LSShftFya
+    # yaw bearing (FrcONcRt, MomBNcRt): nacelle, generator, rotor and the nacelle loads, about the
+    # tower top, in the tower-top frame p = T
+    ed.cut_loads(top + 1, npt, P_pos[top], masses, P_pos, P_acc, eF, eM, g, cut)
+    for i in range(3):
+        sw[3 + i] = cut[i] + ln_f[i]
+        sw[6 + i] = cut[3 + i] + ln_m[i] + sw[12 + i]
+    for i in range(3):
+        out[o + 7 + i] = _dot_col(R, ek.F_T, i, sw[3:6]) / 1e3
+        out[o + 10 + i] = _dot_col(R, ek.F_T, i, sw[6:9]) / 1e3
+    # nacelle angular acceleration (AngAccER) along the shaft axes xs, ys, zs [deg/s^2]
+    for i in range(3):
+        s = WB[ek.F_N, i]
+        for k in range(n):
+            s += Jw[ek.F_N, i, k] * vd[k]
+        sw[9 + i] = s
+    for i in range(3):
+        out[o + 13 + i] = _dot_col(R, ek.F_S, i, sw[9:12]) * _DEG
+    out[o + 16] = 0.0                                      # TTDspTwst: no tower torsion (ElastoDyn: 0)
+    # blade roots (FrcS0B, MomH0B) about the root point, coned c and pitched b frames
+    c0 = o + 17
+    for kb in range(nb):
+        fc, fj, s0 = ek.F_C0 + kb, ek.F_C0 + nb + kb, b0 + kb * (nbn + 1)
+        for i in range(3):
+            pt[i] = O[fc, i] + R[fc, i, 2] * hub_rad
+        ed.cut_loads(s0, s0 + nbn + 1, pt, masses, P_pos, P_acc, eF, eM, g, cut)
+        c = c0 + 9 * kb
+        for i in range(3):
+            out[c + i] = _dot_col(R, fc, i, cut[:3]) / 1e3
+        out[c + 3] = _dot_col(R, fj, 0, cut[:3]) / 1e3
+        out[c + 4] = _dot_col(R, fj, 1, cut[:3]) / 1e3
+        out[c + 5] = _dot_col(R, fj, 0, cut[3:]) / 1e3
+        out[c + 6] = _dot_col(R, fj, 1, cut[3:]) / 1e3
+        out[c + 7] = _dot_col(R, fc, 2, cut[3:]) / 1e3
+        out[c + 8] = 0.0                                   # TwstDefl: no blade torsion (ElastoDyn: 0)
+        if kb > 0:
+            cm = c0 + 9 * nb + 2 * (kb - 1)
+            out[cm] = _dot_col(R, fc, 0, cut[3:]) / 1e3
+            out[cm + 1] = _dot_col(R, fc, 1, cut[3:]) / 1e3
+    # blade strain gages: loads of the nodes beyond the gage node and of half its element (force
+    # arm dr/4 along the blade axis), about the gage node, in its local structural frame n
+    P_R = _v3(wb, wo[_PR], npt, 3, 3)
+    c0 = c0 + 9 * nb + 2 * (nb - 1)
+    for ig in range(gages.shape[0]):
+        kb, jn = int(gages[ig, 0]), int(gages[ig, 1])
+        cs, sn, dr = gages[ig, 2], gages[ig, 3], gages[ig, 4]
+        s0 = b0 + kb * (nbn + 1)
+        ip = s0 + jn
+        fj = ek.F_C0 + nb + kb
+        ed.cut_loads(ip + 1, s0 + nbn + 1, P_pos[ip], masses, P_pos, P_acc, eF, eM, g, cut)
+        m = masses[ip]
+        F0 = 0.5 * (eF[ip, 0] - m * P_acc[ip, 0])
+        F1 = 0.5 * (eF[ip, 1] - m * P_acc[ip, 1])
+        F2 = 0.5 * (eF[ip, 2] - m * (g + P_acc[ip, 2]))
+        a = 0.25 * dr
+        r0, r1, r2 = a * R[fj, 0, 2], a * R[fj, 1, 2], a * R[fj, 2, 2]
+        sw[0] = cut[3] + r1 * F2 - r2 * F1 + 0.5 * eM[ip, 0]
+        sw[1] = cut[4] + r2 * F0 - r0 * F2 + 0.5 * eM[ip, 1]
+        sw[2] = cut[5] + r0 * F1 - r1 * F0 + 0.5 * eM[ip, 2]
+        for i in range(3):
+            sw[3 + i] = cs * P_R[ip, i, 0] - sn * P_R[ip, i, 1]
+            sw[6 + i] = sn * P_R[ip, i, 0] + cs * P_R[ip, i, 1]
+        c = c0 + 3 * ig
+        out[c] = (sw[0] * sw[3] + sw[1] * sw[4] + sw[2] * sw[5]) / 1e3
+        out[c + 1] = (sw[0] * sw[6] + sw[1] * sw[7] + sw[2] * sw[8]) / 1e3
+        out[c + 2] = (sw[0] * P_R[ip, 0, 2] + sw[1] * P_R[ip, 1, 2] + sw[2] * P_R[ip, 2, 2]) / 1e3

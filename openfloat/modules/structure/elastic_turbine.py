@@ -36,7 +36,7 @@ from openfloat.modules.structure import elastic_kinematics as ek
 from openfloat.modules.structure import elastic_record as er
 from openfloat.modules.structure import elastic_step as es
 from openfloat.modules.structure.elastic_pack import check_shapes, pack_params, work_views
-from openfloat.modules.structure.elastic_channels import ALL_CHANNELS, dof_names, state_names
+from openfloat.modules.structure.elastic_channels import channel_specs, dof_names, state_names
 from openfloat.modules.structure.elastic_config import DOF_FLAGS, SCHEMA, resolve_file
 from openfloat.modules.structure.rigid_body import combine_rigid_bodies
 
@@ -92,6 +92,9 @@ class ElasticParams:
     fb: np.ndarray          # packed float parameters (the array fields above are views into it)
     ib: np.ndarray          # packed dimensions, offsets and int parameters (elastic_pack)
     work_layout: tuple      # (size, shapes, offsets) of the work buffer
+    gages: np.ndarray = None    # (N_g, 5) blade strain gages: blade, node, cos/sin structural twist, dr
+    gage_ids: tuple = ()        # ((blade, gage) 1-based) per row of ``gages``
+    shaft_gage: float = 0.0     # ShftGagL [m], apex -> shaft strain gage (positive for upwind rotors)
 
 
 class ElasticWork:
@@ -118,6 +121,7 @@ class ElasticWork:
                                                   ("blade_loads", "lb"), ("hub_loads", "lh"),
                                                   ("nacelle_loads", "ln")))
         self.load_meshes = {name: LoadMesh(np.zeros_like(F), F, M) for name, F, M in self.load_slots}
+        self.rec_scratch = np.zeros(18)     # elastic_record.record_channels scratch
 
 
 def _flag(main, key: str) -> bool:
@@ -243,12 +247,13 @@ class ElasticTurbine(StructuralModule):
 
     # ---- outputs ----------------------------------------------------------------------------
     def channels(self, p):
-        return list(ALL_CHANNELS)
+        return list(channel_specs(p.n_blades, p.gage_ids))
 
     def record(self, t, u, y, p, x, w, out):
         self._sync_loads(u, w)
         pitch = u.get("blade_pitch")
-        er.record_channels(x.x, w.pitch if pitch is None else pitch, p.fb, p.ib, w.wb, out)
+        er.record_channels(x.x, w.pitch if pitch is None else pitch, p.fb, p.ib, w.wb, p.gages, p.shaft_gage,
+                           w.rec_scratch, out)
 
     def summary(self, p, x, w):
         return {"structure": p.summary}
@@ -494,6 +499,7 @@ def build_params(config: dict, context: Context):
     singles = [layout[k] for k in ("ptfm_cm", "nacelle_cm", "hub_cm", "apex", "imu")]
     ipar = dict(act=act, nact=nact, body_frame=body_frame, groups=np.array(groups, np.int64),
                 singles=np.array(singles, np.int64))
+    gages, gage_ids = blade_gages(main, bmods, nbn, str(main_path))
     fb, ib, fv, iv, work_layout = pack_params(fpar, ipar, dims)
     check_shapes(fv, iv, dims)
     p = ElasticParams(
@@ -506,5 +512,32 @@ def build_params(config: dict, context: Context):
         masses=fv["masses"], act=iv["act"], nact=iv["nact"], body_frame=iv["body_frame"],
         body_inertia=fv["body_inertia"], gear_ratio=gear_ratio, K=fv["K"], C=fv["C"], q_neutral=fv["q_neutral"],
         enabled=enabled, gravity=g, pitch0=pitch0, summary=summary, tower_modal=tm, blade_modal=tuple(bmods),
-        fb=fb, ib=ib, work_layout=work_layout)
+        fb=fb, ib=ib, work_layout=work_layout, gages=gages, gage_ids=gage_ids,
+        shaft_gage=G("ShftGagL", 0.0))
     return p, np.concatenate([q0, u0])
+
+
+def blade_gages(main, bmods, n_nodes: int, file: str):
+    """Blade strain gages of the ElastoDyn file (NBlGages, BldGagNd: nodes 1..BldNodes at the
+    element centres r = (J - 1/2) dr): (rows blade, node, cos/sin of the structural twist, dr;
+    ids (blade, gage)). With the ElastoDyn node count the gage is node J - 1; otherwise the node
+    nearest to the gage radius."""
+    ng = main.get("NBlGages", int, 0)
+    if ng <= 0:
+        return np.zeros((0, 5)), ()
+    nodes = main.get("BldGagNd", list)
+    n_ed = main.get("BldNodes", int)
+    if len(nodes) < ng or any(isinstance(v, bool) or not isinstance(v, (int, float)) or int(v) != v
+                              or not 1 <= v <= n_ed for v in nodes[:ng]):
+        raise DeckError("BldGagNd must list NBlGages blade nodes in 1..BldNodes", file=file, key="BldGagNd",
+                        line=main.keyfile.line_of("BldGagNd"), value=nodes, expected=f"{ng} integers in 1..{n_ed}")
+    rows, ids = [], []
+    for k, bm in enumerate(bmods):
+        for gi, J in enumerate(nodes[:ng], start=1):
+            if n_nodes == n_ed:
+                j = int(J) - 1
+            else:
+                j = int(np.argmin(np.abs(bm.r - (J - 0.5) * bm.flex_length / n_ed)))
+            rows.append([k, j, np.cos(bm.twist[j]), np.sin(bm.twist[j]), bm.dr[j]])
+            ids.append((k + 1, gi))
+    return np.array(rows, float), tuple(ids)

@@ -10,6 +10,7 @@ import numpy as np
 import pytest
 
 from openfloat.modules.structure import elastic_dynamics as ed
+from openfloat.modules.structure.elastic_record import N_BASE
 from tests.unit.structure.record_reference import numpy_matvec, plain_matvec, record_reference
 from tests.unit.structure.test_structure_elastic_fused import _random_state, structure  # noqa: F401 (fixture)
 
@@ -31,7 +32,7 @@ def _cases(st, k, seed):
 def _record_both(st, matvec, k=30, seed=11):
     m, p, w = st.module, st.p, st.w
     nch = len(m.channels(p))
-    got, ref = np.zeros((k, nch)), np.zeros((k, nch))
+    got, ref = np.zeros((k, nch)), np.zeros((k, N_BASE))
     u = dict(st.u)
     for i, (x, vd, pitch) in enumerate(_cases(st, k, seed)):
         u["blade_pitch"] = pitch
@@ -44,7 +45,7 @@ def _record_both(st, matvec, k=30, seed=11):
         # the kernel refreshes the point accelerations as the reference does
         ed.point_accelerations(w.P_Jv, w.P_ab, p.act, p.nact, vd, w.P_acc)
         np.testing.assert_array_equal(acc, w.P_acc)
-    return got, ref
+    return got[:, :N_BASE], ref       # the reference covers the channels before the ElastoDyn load channels
 
 
 def test_record_kernel_equals_reference_bit_for_bit(structure):
