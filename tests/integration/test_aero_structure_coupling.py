@@ -204,7 +204,9 @@ def test_flexible_blades_lower_thrust_induction_and_cp(runs):
     cp_r, cp_f = rg.mean("RtAeroCp"), fl.mean("RtAeroCp")
     T_r, T_f = rg.mean("RotThrust"), fl.mean("RotThrust")
     a_r, a_f = rg.ind_sum / rg.n_avg, fl.ind_sum / fl.n_avg
-    assert rg.mean("RtVAvgxh") == pytest.approx(fl.mean("RtVAvgxh"), rel=1e-9)   # same wind, same U
+    # same wind; RtVAvgxh is AeroDyn's V_dot_x (blade-node velocities subtracted, tower dam at the
+    # deflected nodes): the same within 1e-4 (measured 4e-6)
+    assert rg.mean("RtVAvgxh") == pytest.approx(fl.mean("RtVAvgxh"), rel=1e-4)
     assert T_f < T_r
     # the NREL 5-MW's 2.5 deg *upwind* precone: the 3 m downwind tip deflection brings the blade
     # back towards the rotor plane (tip axial position -2.7 -> +0.4 m) and ElastoDyn's bending

@@ -35,19 +35,27 @@ _ED = {
     # the aerodynamic torque (AeroDyn RtFldMxh), so ElastoDyn's name maps to LSShftTq
     "RotTorq": "LSShftTq",
     "LSShftMxa": "LSShftTq", "LSShftMxs": "LSShftTq", "LSSGagMxa": "LSShftTq", "LSSGagMxs": "LSShftTq",
-    # no structural shaft thrust channel: ElastoDyn's RotThrust and synonyms -> the aerodynamic RotThrust
-    "LSShftFxa": "RotThrust", "LSShftFxs": "RotThrust", "LSSGagFxa": "RotThrust", "LSSGagFxs": "RotThrust",
+    # ElastoDyn's RotThrust is the low-speed-shaft thrust (openfloat's structural LSShftFxa, rotor weight
+    # and inertia included); openfloat's RotThrust is the aerodynamic thrust (AeroDyn RtFldFxh)
+    "RotThrust": "LSShftFxa", "LSShftFxs": "LSShftFxa", "LSSGagFxa": "LSShftFxa", "LSSGagFxs": "LSShftFxa",
+    # yaw-bearing axial force / yaw moment: the same in the p and n frames; no torsion DOF (zero)
+    "YawBrFzn": "YawBrFzp", "YawBrMzn": "YawBrMzp", "YawBrRDzt": "TTDspTwst",
+    "LSSGagFya": "LSShftFya", "LSSGagFza": "LSShftFza",
     "LSShftPwr": "RotPwr",
     # tower-top deflection in the tower-base frame
     "YawBrTDxt": "TTDspFA", "YawBrTDyt": "TTDspSS",
 }
 for _k in (1, 2, 3):
     _ED.update({f"PtchPMzc{_k}": f"BldPitch{_k}", f"PtchPMzb{_k}": f"BldPitch{_k}", f"BlPitch{_k}": f"BldPitch{_k}"})
+    _ED.update({f"RootFzb{_k}": f"RootFzc{_k}", f"RootMzb{_k}": f"RootMzc{_k}", f"TipRDzc{_k}": f"TwstDefl{_k}"})
+    if _k > 1:
+        _ED.update({f"RootMIP{_k}": f"RootMxc{_k}", f"RootMOoP{_k}": f"RootMyc{_k}"})
 
 ALIASES: dict[str, dict[str, str]] = {
     "ElastoDyn": _ED,
     "BeamDyn": {},
-    "AeroDyn": {"RtFldCp": "RtAeroCp", "RtFldCt": "RtAeroCt"},   # v5 names of the older RtAero*
+    "AeroDyn": {"RtFldCp": "RtAeroCp", "RtFldCt": "RtAeroCt",   # v5 names of the older RtAero*
+                **{f"RtAero{q}": f"RtFld{q}" for q in ("Fxh", "Fyh", "Fzh", "Mxh", "Myh", "Mzh", "Pwr")}},
     "InflowWind": {},
     "ServoDyn": {},
     "SeaState": {},
@@ -59,11 +67,7 @@ ALIASES: dict[str, dict[str, str]] = {
 
 # OpenFAST name -> (openfloat channel of the same quantity, its unit, OpenFAST's unit)
 OTHER_UNIT: dict[str, dict[str, tuple[str, str, str]]] = {
-    "AeroDyn": {
-        "RtFldFxh": ("RotThrust", "kN", "N"), "RtAeroFxh": ("RotThrust", "kN", "N"),
-        "RtFldMxh": ("RotTorq", "kN-m", "N-m"), "RtAeroMxh": ("RotTorq", "kN-m", "N-m"),
-        "RtFldPwr": ("RotPwr", "kW", "W"), "RtAeroPwr": ("RotPwr", "kW", "W"),
-    },
+    "AeroDyn": {},    # RtFldFxh/Mxh/Pwr are aero channels in AeroDyn's units (aero/channels.py)
 }
 
 MOORING_LABELS = ("MAP", "MoorDyn", "FEAMooring")

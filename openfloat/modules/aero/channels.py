@@ -1,7 +1,9 @@
 """Output channels of the aerodynamics module (OpenFAST names and units).
 
-RotThrust / RotTorq / RotPwr are the *aerodynamic* rotor loads along / about the shaft axis
-(AeroDyn RtFldFxh, RtFldMxh, RtFldPwr), not ElastoDyn's low-speed-shaft loads. Per-node channels
+RotThrust / RotTorq / RotPwr are the *aerodynamic* rotor loads along / about the shaft axis in kN,
+kN-m, kW (AeroDyn's RtFldFxh, RtFldMxh, RtFldPwr, which are also written under those names in N,
+N-m, W), not ElastoDyn's RotThrust / RotTorq (the low-speed-shaft loads, structure channels
+LSShftFxa / LSShftTq: an imported OpenFAST deck's ElastoDyn OutList maps to those). Per-node channels
 follow AeroDyn: ``AB<b>N<nnn><q>`` (blade b, node nnn counted from the root, 1-based).
 """
 
@@ -10,6 +12,8 @@ from __future__ import annotations
 import math
 import re
 
+import numpy as np
+
 from openfloat.core.channels import ChannelSpec
 from openfloat.core.errors import DeckError
 
@@ -17,11 +21,48 @@ ROTOR_CHANNELS = (
     ChannelSpec("RotThrust", "kN", "aerodynamic rotor thrust along the shaft (AeroDyn RtFldFxh)"),
     ChannelSpec("RotTorq", "kN-m", "aerodynamic rotor torque about the shaft (RtFldMxh)"),
     ChannelSpec("RotPwr", "kW", "aerodynamic rotor power, torque x rotor speed (RtFldPwr)"),
-    ChannelSpec("RtAeroCp", "-", "power coefficient P / (rho/2 pi R^2 U^3), U = RtVAvgxh"),
-    ChannelSpec("RtAeroCt", "-", "thrust coefficient T / (rho/2 pi R^2 U^2)"),
-    ChannelSpec("RtTSR", "-", "tip-speed ratio Omega R / U"),
-    ChannelSpec("RtVAvgxh", "m/s", "rotor-averaged wind speed along the shaft (disturbed inflow)"),
+    ChannelSpec("RtAeroCp", "-", "power coefficient P / (rho/2 A U^3), U = RtVAvgxh, A = RtArea (AeroDyn)"),
+    ChannelSpec("RtAeroCt", "-", "thrust coefficient T / (rho/2 A U^2)"),
+    ChannelSpec("RtTSR", "-", "tip-speed ratio Omega rmax / U, rmax = sqrt(RtArea / pi)"),
+    ChannelSpec("RtVAvgxh", "m/s", "disk-averaged relative inflow along the shaft: disturbed wind (tower dam "
+                "included) minus blade-node velocity, mean over the aerodynamic nodes (AeroDyn V_dot_x)"),
+    # AeroDyn v5 rotor channels (AeroDyn_IO Calc_WriteOutput_AD), in AeroDyn's units: blade loads
+    # transferred to the hub point, in the hub frame (x along the shaft, y/z rotating with the rotor)
+    ChannelSpec("RtFldFxh", "N", "aerodynamic rotor force along xh (thrust, from the blade-load transfer)"),
+    ChannelSpec("RtFldFyh", "N", "aerodynamic rotor force along yh (rotating)"),
+    ChannelSpec("RtFldFzh", "N", "aerodynamic rotor force along zh (rotating)"),
+    ChannelSpec("RtFldMxh", "N-m", "aerodynamic rotor moment about xh (torque), about the hub"),
+    ChannelSpec("RtFldMyh", "N-m", "aerodynamic rotor moment about yh (rotating), about the hub"),
+    ChannelSpec("RtFldMzh", "N-m", "aerodynamic rotor moment about zh (rotating), about the hub"),
+    ChannelSpec("RtFldPwr", "W", "aerodynamic rotor power, rotor speed x RtFldMxh"),
+    ChannelSpec("RtArea", "m^2", "rotor swept area pi rmax^2, rmax = largest distance of an aerodynamic node "
+                "from the shaft axis (deflected, coned)"),
+    ChannelSpec("RtSpeed", "rpm", "rotor speed seen by the aerodynamics (hub angular velocity about the shaft)"),
 )
+N_ROTOR = len(ROTOR_CHANNELS)
+
+
+def rotor_inflow_speed(node_wind, node_vel, shaft) -> float:
+    """AeroDyn's V_dot_x (SetDisk / Calc_WriteOutput): mean over the aerodynamic nodes of the
+    disturbed wind minus the node's structural velocity, along the shaft axis (RtVAvgxh)."""
+    n = node_wind.size // 3
+    return float((node_wind.reshape(n, 3).sum(axis=0) - node_vel.reshape(n, 3).sum(axis=0)) @ shaft) / n
+
+
+def hub_frame_loads(hub_pos, hub_R, omega, node_pos, node_force, node_moment, aero_pos, out):
+    """AeroDyn's RtFld* rotor outputs into ``out`` (RtFldFxh..RtFldMzh, RtFldPwr, RtArea, RtSpeed):
+    F = sum f_j, M = sum (p_j - p_hub) x f_j + m_j over the blade-load nodes, components along the
+    hub axes (columns of hub_R); RtFldPwr = omega M.x_h; RtArea = pi rmax^2 with rmax the largest
+    distance of the aerodynamic nodes ``aero_pos`` (..., 3) from the shaft axis (AeroDyn rLocal)."""
+    F = node_force.sum(axis=0)
+    M = np.cross(node_pos - hub_pos, node_force).sum(axis=0) + node_moment.sum(axis=0)
+    out[0:3] = F @ hub_R
+    out[3:6] = M @ hub_R
+    out[6] = omega * out[3]
+    d = aero_pos.reshape(-1, 3) - hub_pos
+    ax = d @ hub_R[:, 0]
+    out[7] = math.pi * float(np.max(np.einsum("ij,ij->i", d, d) - ax * ax))
+    out[8] = omega * 30.0 / math.pi
 
 # quantity -> (node column name in bem.N_*, unit, scale to the output unit, description)
 NODE_QUANTITY_SPECS = {

@@ -51,8 +51,8 @@ from openfloat.core.contract import Context, Module, ModuleInit, PortSpec, State
 from openfloat.core.errors import DeckError
 from openfloat.core.mesh import LoadMesh
 from openfloat.modules.aero import bem as _bem
-from openfloat.modules.aero.channels import (NODE_QUANTITY_SPECS, ROTOR_CHANNELS, node_channel_spec,
-                                             parse_node_channel)
+from openfloat.modules.aero.channels import (N_ROTOR, NODE_QUANTITY_SPECS, ROTOR_CHANNELS, hub_frame_loads,
+                                             node_channel_spec, parse_node_channel, rotor_inflow_speed)
 from openfloat.modules.aero.config import BEM as BEM_SCHEMA
 from openfloat.modules.aero.node_coupling import blade_node_map, rotor_inflow, rotor_loads
 from openfloat.modules.aero.tower_influence import TWR_NONE, TWR_POTENTIAL, TWR_POTENTIAL_BAK
@@ -488,19 +488,26 @@ class AeroModule(Module):
         return list(ROTOR_CHANNELS) + list(p.node_channel_specs)
 
     def record(self, t, u, y, p, x, w, out):
-        T, Q, P, omega, U = w.rotor[:5]
-        A = math.pi * p.rtip ** 2
+        T, Q, P, omega, _ = w.rotor[:5]
+        hub, bl, ws = u["hub"], w.blade_loads, w.ws
+        hub_frame_loads(hub.position[0], hub.orientation[0], omega, bl.position, bl.force, bl.moment, ws.pos,
+                        out[7:N_ROTOR])
+        # AeroDyn's normalisation: V_dot_x (disturbed inflow minus blade-node velocity, disk-averaged,
+        # along the shaft) and RtArea = pi rmax^2
+        U = rotor_inflow_speed(ws.wind, ws.vel, hub.orientation[0][:, 0])
+        A = out[14]                                    # RtArea (hub_frame_loads writes out[7:16])
+        rmax = math.sqrt(A / math.pi)
         q = 0.5 * p.rho * A * U * U
         out[0] = T / 1e3
         out[1] = Q / 1e3
         out[2] = P / 1e3
-        out[3] = P / (q * U) if abs(U) > 1e-6 else 0.0
-        out[4] = T / q if abs(U) > 1e-6 else 0.0
-        out[5] = omega * p.rtip / U if abs(U) > 1e-6 else 0.0
+        out[3] = P / (q * U) if abs(U) > 0.04 else 0.0
+        out[4] = T / q if abs(U) > 0.04 else 0.0
+        out[5] = omega * rmax / U if abs(U) > 0.04 else 0.0
         out[6] = U
         node = w.ws.node
         for k, (b, i, col, scale) in enumerate(p.node_channels):
-            out[7 + k] = (w.ws.theta[b, i] if col < 0 else node[b, i, col]) * scale
+            out[N_ROTOR + k] = (w.ws.theta[b, i] if col < 0 else node[b, i, col]) * scale
 
     def summary(self, p, x, w):
         return {"aero": {"rotor": str(p.setup.aerodyn.path), "n_nodes": p.n_nodes, "ua_mode": p.ua_mode,

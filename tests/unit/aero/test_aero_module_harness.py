@@ -189,7 +189,10 @@ def test_module_loads_equal_steady_solution(tmp_path, ad, tilt, cone, rpm, pitch
     assert res.channel("RotPwr")[0] * 1e3 == pytest.approx(ref.power, rel=1e-7)
     # rotor-averaged wind along the (tilted) shaft, as AeroDyn's RtVAvgxh; TSR and Cp use it
     assert res.channel("RtVAvgxh")[0] == pytest.approx(U * math.cos(math.radians(tilt)), rel=1e-12)
-    assert res.channel("RtTSR")[0] == pytest.approx(ref.tsr, rel=1e-7)
+    # AeroDyn's RtTSR / RtArea: rmax = largest distance of an aerodynamic node from the shaft axis
+    rmax = math.sqrt(res.channel("RtArea")[0] / math.pi)
+    assert rmax == pytest.approx(radii[-1] * math.cos(math.radians(cone)), rel=1e-5)   # node positions
+    assert res.channel("RtTSR")[0] == pytest.approx(ref.tsr * rmax / radii[-1], rel=1e-7)
     # the loads reached the structure node by node: their x sum is the rotor force along x
     xs = np.array([math.cos(math.radians(tilt)), 0, math.sin(math.radians(tilt))])
     st = sim.structure.u["blade_loads"]
