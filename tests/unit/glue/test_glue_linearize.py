@@ -123,7 +123,7 @@ def test_thrust_load_moment_arm():
 @pytest.fixture
 def tlp(reference):
     reference("mit_nrel_tlp", "openfast", "HydroData", "tlpmit.1")
-    deck = load_deck("validation/mit_nrel_tlp/deck.yaml", overrides={"hydro": {"radiation": {"method": "none"}}})
+    deck = load_deck("validation/mit_nrel_tlp/deck_rigid.yaml", overrides={"hydro": {"radiation": {"method": "none"}}})
     return deck, Simulation(deck)
 
 
