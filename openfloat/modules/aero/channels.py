@@ -12,8 +12,6 @@ from __future__ import annotations
 import math
 import re
 
-import numpy as np
-
 from openfloat.core.channels import ChannelSpec
 from openfloat.core.errors import DeckError
 
@@ -41,28 +39,6 @@ ROTOR_CHANNELS = (
 )
 N_ROTOR = len(ROTOR_CHANNELS)
 
-
-def rotor_inflow_speed(node_wind, node_vel, shaft) -> float:
-    """AeroDyn's V_dot_x (SetDisk / Calc_WriteOutput): mean over the aerodynamic nodes of the
-    disturbed wind minus the node's structural velocity, along the shaft axis (RtVAvgxh)."""
-    n = node_wind.size // 3
-    return float((node_wind.reshape(n, 3).sum(axis=0) - node_vel.reshape(n, 3).sum(axis=0)) @ shaft) / n
-
-
-def hub_frame_loads(hub_pos, hub_R, omega, node_pos, node_force, node_moment, aero_pos, out):
-    """AeroDyn's RtFld* rotor outputs into ``out`` (RtFldFxh..RtFldMzh, RtFldPwr, RtArea, RtSpeed):
-    F = sum f_j, M = sum (p_j - p_hub) x f_j + m_j over the blade-load nodes, components along the
-    hub axes (columns of hub_R); RtFldPwr = omega M.x_h; RtArea = pi rmax^2 with rmax the largest
-    distance of the aerodynamic nodes ``aero_pos`` (..., 3) from the shaft axis (AeroDyn rLocal)."""
-    F = node_force.sum(axis=0)
-    M = np.cross(node_pos - hub_pos, node_force).sum(axis=0) + node_moment.sum(axis=0)
-    out[0:3] = F @ hub_R
-    out[3:6] = M @ hub_R
-    out[6] = omega * out[3]
-    d = aero_pos.reshape(-1, 3) - hub_pos
-    ax = d @ hub_R[:, 0]
-    out[7] = math.pi * float(np.max(np.einsum("ij,ij->i", d, d) - ax * ax))
-    out[8] = omega * 30.0 / math.pi
 
 # quantity -> (node column name in bem.N_*, unit, scale to the output unit, description)
 NODE_QUANTITY_SPECS = {

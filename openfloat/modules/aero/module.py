@@ -51,9 +51,10 @@ from openfloat.core.contract import Context, Module, ModuleInit, PortSpec, State
 from openfloat.core.errors import DeckError
 from openfloat.core.mesh import LoadMesh
 from openfloat.modules.aero import bem as _bem
-from openfloat.modules.aero.channels import (N_ROTOR, NODE_QUANTITY_SPECS, ROTOR_CHANNELS, hub_frame_loads,
-                                             node_channel_spec, parse_node_channel, rotor_inflow_speed)
+from openfloat.modules.aero.channels import (N_ROTOR, NODE_QUANTITY_SPECS, ROTOR_CHANNELS, node_channel_spec,
+                                             parse_node_channel)
 from openfloat.modules.aero.config import BEM as BEM_SCHEMA
+from openfloat.modules.aero.rotor_outputs import rotor_outputs
 from openfloat.modules.aero.node_coupling import blade_node_map, rotor_inflow, rotor_loads
 from openfloat.modules.aero.tower_influence import TWR_NONE, TWR_POTENTIAL, TWR_POTENTIAL_BAK
 from openfloat.modules.aero.beddoes_leishman import K_STEP, K_TIME
@@ -490,12 +491,11 @@ class AeroModule(Module):
     def record(self, t, u, y, p, x, w, out):
         T, Q, P, omega, _ = w.rotor[:5]
         hub, bl, ws = u["hub"], w.blade_loads, w.ws
-        hub_frame_loads(hub.position[0], hub.orientation[0], omega, bl.position, bl.force, bl.moment, ws.pos,
-                        out[7:N_ROTOR])
-        # AeroDyn's normalisation: V_dot_x (disturbed inflow minus blade-node velocity, disk-averaged,
-        # along the shaft) and RtArea = pi rmax^2
-        U = rotor_inflow_speed(ws.wind, ws.vel, hub.orientation[0][:, 0])
-        A = out[14]                                    # RtArea (hub_frame_loads writes out[7:16])
+        # RtFld*, RtArea, RtSpeed into out[7:16]; AeroDyn's normalisation: U = V_dot_x (disk-averaged
+        # disturbed inflow minus blade-node velocity, along the shaft), A = RtArea = pi rmax^2
+        U = rotor_outputs(hub.position[0], hub.orientation[0], omega, bl.position, bl.force, bl.moment, ws.pos,
+                          ws.wind, ws.vel, out[7:N_ROTOR])
+        A = out[14]
         rmax = math.sqrt(A / math.pi)
         q = 0.5 * p.rho * A * U * U
         out[0] = T / 1e3
