@@ -512,7 +512,11 @@ def load_campaign(path: str | Path, *, require_deck: bool = True) -> Campaign:
             raise ctx.err("missing 'base_deck' (path of the deck every case starts from)", "")
     else:
         base_file = (path.parent / str(data["base_deck"])).resolve()
-        if base_file.exists():
+        if base_file.exists() and base_file.suffix.lower() == ".fst":     # an OpenFAST deck, imported
+            from openfloat.io.openfast_deck.fst import import_fst
+
+            base_deck = import_fst(base_file).raw
+        elif base_file.exists():
             try:
                 base_deck = yaml.safe_load(base_file.read_text()) or {}
             except yaml.YAMLError as exc:
@@ -521,6 +525,10 @@ def load_campaign(path: str | Path, *, require_deck: bool = True) -> Campaign:
             if not isinstance(base_deck, dict):
                 raise ctx.err("base deck must be a YAML mapping", "base_deck",
                               value=str(base_file))
+            if "openfast" in base_deck:       # a YAML deck built on an OpenFAST deck
+                from openfloat.io.openfast_deck.fst import import_as_base
+
+                base_deck, _ = import_as_base(base_deck, base_file)
         elif require_deck:
             raise ctx.err("base deck not found", "base_deck", value=str(base_file),
                           expected="an existing deck file (path relative to the campaign file)")

@@ -80,7 +80,8 @@ TOP = {
     "openfloat": Field("int", minimum=1, description="deck format version"),
     "openfast": Field("path", default=None,
                       description="OpenFAST .fst this deck is built on: imported first, then this deck's keys "
-                                  "override it (nested mappings key by key; a section set to null removes it)"),
+                                  "override it (nested mappings key by key; a section with another model "
+                                  "replaces it, a section set to null removes it)"),
     "name": Field("str", default="", description="case name"),
     "description": Field("str", default="", description="free text"),
     "simulation": Field("section", schema=SIMULATION, description="time stepping"),

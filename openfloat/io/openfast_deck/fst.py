@@ -278,8 +278,9 @@ def load_openfast_deck(path: str | Path, *, overrides: dict | None = None, optio
 
 def import_as_base(raw: dict, deck_file: Path, lines: dict | None = None) -> tuple[dict, ImportedDeck]:
     """A YAML deck whose ``openfast`` key names an OpenFAST .fst takes the imported deck as its base: the
-    YAML's other keys are merged over it (nested mappings key by key), and a section set to ``null``
-    removes the imported one (e.g. ``aero: null`` for a parked, wind-free variant of an operating deck).
+    YAML's other keys are merged over it (nested mappings key by key), a section that names another
+    ``model`` replaces the imported one whole, and a section set to ``null`` removes it (e.g.
+    ``aero: null`` for a parked, wind-free variant of an operating deck).
     The path is relative to the YAML deck or starts with ``{reference}``."""
     import copy
 
@@ -301,6 +302,10 @@ def import_as_base(raw: dict, deck_file: Path, lines: dict | None = None) -> tup
     base = copy.deepcopy(imp.raw)
     over = {k: v for k, v in raw.items() if k != "openfast"}
     removed = [k for k, v in over.items() if v is None]
+    for k, v in over.items():          # a section with another model replaces the imported one whole
+        if isinstance(v, dict) and isinstance(base.get(k), dict) and "model" in v \
+                and v["model"] != base[k].get("model"):
+            base.pop(k)
     merged = merge(base, {k: v for k, v in over.items() if v is not None})
     for k in removed:
         merged.pop(k, None)

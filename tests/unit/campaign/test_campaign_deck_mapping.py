@@ -20,13 +20,13 @@ ROOT = Path(__file__).resolve().parents[3]
 
 
 def floating_deck_with_rotor(tmp_path):
-    """The MIT/NREL TLP deck plus the rotor sections of the NREL 5-MW land example."""
+    """The MIT/NREL TLP deck built on the OpenFAST deck, operating (its rotor, wind and ROSCO kept instead
+    of parked), with the inline tendons of the rigid hand deck (the tendon-fault mapping is tested)."""
     tlp = yaml.safe_load((ROOT / "validation" / "mit_nrel_tlp" / "deck.yaml").read_text())
-    land = yaml.safe_load((ROOT / "examples" / "nrel5mw_land.yaml").read_text())
-    for sec in ("inflow", "aero", "servo"):
-        tlp[sec] = land[sec]
-    tlp["structure"]["dofs"] = {}
-    tlp["structure"]["initial"] = {"rotor_speed": 12.1, "blade_pitch": 0.0}
+    rigid = yaml.safe_load((ROOT / "validation" / "mit_nrel_tlp" / "deck_rigid.yaml").read_text())
+    for sec in ("inflow", "aero", "servo", "structure"):
+        tlp.pop(sec)
+    tlp["mooring"] = rigid["mooring"]          # model: tendons replaces the imported MAP++ lines
     p = tmp_path / "tlp_rotor.yaml"
     p.write_text(yaml.safe_dump(tlp, sort_keys=False))
     return p

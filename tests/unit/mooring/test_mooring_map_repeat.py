@@ -135,7 +135,7 @@ def test_iea15_map_file_numbers_its_lines_as_the_moordyn_file_of_the_same_system
 
 
 def test_mit_tlp_hand_deck_tendons_follow_the_map_numbering(reference):
-    """validation/mit_nrel_tlp/deck.yaml (and the decks copied from it) list the tendons by hand (the
+    """validation/mit_nrel_tlp/deck_rigid.yaml (and the decks copied from it) list the tendons by hand (the
     tendons model turns counter-clockwise by headings_deg): tendon k must sit where MAP++ puts line k."""
     import yaml
 
@@ -144,7 +144,7 @@ def test_mit_tlp_hand_deck_tendons_follow_the_map_numbering(reference):
     spec = read_map_input(reference(*MIT_MAP), depth=200.0)
     fair_map = [_pos(spec, ln.point_b) for ln in spec.lines]
     anch_map = [_pos(spec, ln.point_a) for ln in spec.lines]
-    for deck in ("validation/mit_nrel_tlp/deck.yaml", "validation/mit_nrel_tlp/deck_rigid.yaml",
+    for deck in ("validation/mit_nrel_tlp/deck_rigid.yaml",
                  "examples/mit_nrel_tlp_jonswap.yaml", "examples/mit_nrel_tlp_decay.yaml"):
         raw = yaml.safe_load((PROJECT_ROOT / deck).read_text())
         fair, anch = [], []
