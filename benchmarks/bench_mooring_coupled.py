@@ -1,7 +1,7 @@
 """Benchmark: lumped-mass mooring (OC3-Hywind, 3 lines x 20 segments, 1 ms internal RK2 step) inside the
 coupled simulation, vs the quasi-static model and vs MoorDyn (python package) on the same lines.
 
-Runs validation/oc3_hywind/deck.yaml (glue step 0.05 s) released from 10 m surge and reports wall seconds
+Runs validation/oc3_hywind/deck_rigid.yaml (glue step 0.05 s) released from 10 m surge and reports wall seconds
 per simulated second for the whole coupled run, the part spent in the mooring module (update_states +
 calc_output, CPU time as for MoorDyn), and MoorDyn's CPU per simulated second stepping the same
 lines with the same outer step.  The machine is shared: the runs alternate and the fastest of REPS
@@ -20,7 +20,7 @@ import numpy as np
 
 from openfloat.core.paths import PROJECT_ROOT, reference_path
 
-DECK = PROJECT_ROOT / "validation" / "oc3_hywind" / "deck.yaml"
+DECK = PROJECT_ROOT / "validation" / "oc3_hywind" / "deck_rigid.yaml"
 
 
 def coupled(model_over: dict, T: float):

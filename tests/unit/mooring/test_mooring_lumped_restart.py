@@ -10,7 +10,7 @@ import pytest
 from openfloat.core.paths import reference_path
 from openfloat.simulation import run
 
-DECK = Path(__file__).resolve().parents[3] / "validation" / "oc3_hywind" / "deck.yaml"
+DECK = Path(__file__).resolve().parents[3] / "validation" / "oc3_hywind" / "deck_rigid.yaml"
 
 
 @pytest.fixture(scope="module")
@@ -33,7 +33,7 @@ def test_restart_reproduces_uninterrupted_lumped_mass_run(tmp_path, deck, failur
     T = 4.0
     full = run(deck, t_max=T, overrides=over)
     first = run(deck, t_max=T, overrides=over, outdir=tmp_path / "a", checkpoint_every=2.0)
-    ck = tmp_path / "a" / "deck.chkp"
+    ck = tmp_path / "a" / f"{deck.stem}.chkp"
     assert ck.is_file()
     resumed = run(deck, t_max=T, overrides=over, outdir=tmp_path / "b", restart=ck)
     np.testing.assert_array_equal(first.data, full.data)

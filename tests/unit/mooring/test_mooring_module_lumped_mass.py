@@ -8,7 +8,7 @@ import pytest
 from openfloat.core.errors import DeckError
 from openfloat.core.paths import PROJECT_ROOT, reference_path
 
-OC3_DECK = PROJECT_ROOT / "validation" / "oc3_hywind" / "deck.yaml"
+OC3_DECK = PROJECT_ROOT / "validation" / "oc3_hywind" / "deck_rigid.yaml"
 LM = {"model": "lumped_mass", "n_segments": 20, "dt": 1.0e-3, "initial_settle": 10.0}
 
 

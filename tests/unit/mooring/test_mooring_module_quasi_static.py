@@ -9,7 +9,7 @@ import pytest
 from openfloat.core.errors import DeckError
 from openfloat.core.paths import PROJECT_ROOT, reference_path
 
-OC3_DECK = PROJECT_ROOT / "validation" / "oc3_hywind" / "deck.yaml"
+OC3_DECK = PROJECT_ROOT / "validation" / "oc3_hywind" / "deck_rigid.yaml"
 OC3_MAP = ("oc3_hywind", "openfast", "NRELOffshrBsline5MW_OC3Hywind_MAP.dat")
 
 
