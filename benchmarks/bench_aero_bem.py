@@ -52,7 +52,7 @@ def main() -> int:
                   ws.vel, hub, xs, om, v_disk, 3, g.rtip, g.hub_radius, model.rho,
                   model.kin_visc, model.options, PITT_PETERS, pp.alpha, pp.cl, pp.cd, pp.cm,
                   pp.sep, pp.tab_off, pp.af_off, pp.logre, pp.ua, ws.ua_x,
-                  ws.alpha_prev, 0.01, ws.phi_guess, ws.node, ws.force, ws.rotor)
+                  ws.alpha_prev, 0.01, ws.phi_guess, ws.vind, ws.node, ws.force, ws.rotor)
 
     bem()  # compile / load cache
     alpha = ws.node[..., N_ALPHA].copy()

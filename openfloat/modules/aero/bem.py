@@ -23,6 +23,10 @@ between the rotor-averaged relative inflow and the shaft axis, psi_s the azimuth
 in-plane radial direction measured from the direction of the in-plane inflow (the downwind
 side of the skewed wake carries more induction).
 
+Dynamic inflow (AeroDyn DBEMT, opts[OPT_DBEMT]): the quasi-steady a, a' of the solve are
+replaced by the DBEMT filter's induced velocity (dbemt.py; states advanced by the caller), then
+the skew correction and the loads use them, as AeroDyn's BEMT_CalcOutput_Inductions.
+
 Velocities: V_rel = V_wind - V_struct at each node (V_struct is the full structural velocity,
 rotation included, so platform and blade motion enter the loads and aerodynamic damping
 emerges); Vx = V_rel . e_n (out of the rotor plane, downwind), Vy = -V_rel . e_t (e_t points
@@ -54,17 +58,19 @@ import numba
 import numpy as np
 
 from .airfoil import polar_eval
+from .dbemt import filtered_induction
 from .unsteady import UA_NONE, ua_coefs
 
 # option vector indices (int64 array)
 (OPT_TIPLOSS, OPT_HUBLOSS, OPT_TANIND, OPT_AIDRAG, OPT_TIDRAG, OPT_SKEW, OPT_UA, OPT_INDUCTION,
- OPT_USECM) = range(9)
-N_OPT = 9
+ OPT_USECM, OPT_DBEMT) = range(10)
+N_OPT = 10
 # per-node output columns
-# (N_PHI0: phi of the residual's root, before the skew correction; the warm start's guess)
+# (N_PHI0: phi of the residual's root, before the skew correction; the warm start's guess;
+#  N_AQS, N_APQS: the quasi-steady inductions of that root, before DBEMT and skew, 0 where F = 0)
 (N_PHI, N_ALPHA, N_A, N_AP, N_W, N_RE, N_CL, N_CD, N_CM, N_FN, N_FT, N_M, N_F, N_VX,
- N_VY, N_PHI0) = range(16)
-N_NODE_OUT = 16
+ N_VY, N_PHI0, N_AQS, N_APQS) = range(18)
+N_NODE_OUT = 18
 # rotor output entries
 R_FX, R_FY, R_FZ, R_MX, R_MY, R_MZ, R_THRUST, R_TORQUE, R_POWER = range(9)
 N_ROTOR_OUT = 9
@@ -77,9 +83,9 @@ _SECANT_MAX_STEP = 0.05  # rad
 
 
 def default_options(*, tip_loss=True, hub_loss=True, tan_ind=True, ai_drag=True, ti_drag=True,
-                    skew=True, ua_mode=UA_NONE, induction=True, use_cm=True) -> np.ndarray:
+                    skew=True, ua_mode=UA_NONE, induction=True, use_cm=True, dbemt=False) -> np.ndarray:
     """Option vector for :func:`bem_rotor` (AeroDyn TipLoss, HubLoss, TanInd, AIDrag, TIDrag,
-    Skew_Mod, UA_Mod, Wake_Mod>0, UseBlCm)."""
+    Skew_Mod, UA_Mod, Wake_Mod>0, UseBlCm, DBEMT_Mod>0: filtered inductions from dbemt_vind)."""
     o = np.zeros(N_OPT, np.int64)
     o[OPT_TIPLOSS] = tip_loss
     o[OPT_HUBLOSS] = hub_loss
@@ -90,6 +96,7 @@ def default_options(*, tip_loss=True, hub_loss=True, tan_ind=True, ai_drag=True,
     o[OPT_UA] = ua_mode
     o[OPT_INDUCTION] = induction
     o[OPT_USECM] = use_cm
+    o[OPT_DBEMT] = dbemt
     return o
 
 
@@ -326,7 +333,7 @@ def _solve_node(Vx, Vy, r, chord, theta, B, rtip, rhub, re, iaf, tip, hub, tanin
 def bem_rotor(pos, frames, theta, chord, r_loc, dr, af_idx, v_wind, v_struct, hub_pos,
               shaft_axis, omega, v_disk, n_blades, rtip, rhub, rho, kin_visc, opts, skew_factor,
               p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off, logre, p_ua,
-              ua_x, alpha_prev, dt_ua, phi_guess, out_node, out_force, out_rotor):
+              ua_x, alpha_prev, dt_ua, phi_guess, dbemt_vind, out_node, out_force, out_rotor):
     """BEM over all blades b and nodes i; fills out_node, out_force, out_rotor.
 
     Inputs (nb blades, nn nodes; inertial frame, SI):
@@ -341,7 +348,10 @@ def bem_rotor(pos, frames, theta, chord, r_loc, dr, af_idx, v_wind, v_struct, hu
       p_* the PackedPolars arrays; ua_x (nb,nn,4) UA states (read only); alpha_prev (nb,nn)
       alpha of the previous step and dt_ua > 0 for the alpha-rate term (dt_ua <= 0: none);
       phi_guess (nb,nn) starting guesses for phi (e.g. last step's out_node[..., N_PHI0]; NaN
-      for a cold start; the solution does not depend on it beyond the solver tolerance).
+      for a cold start; the solution does not depend on it beyond the solver tolerance);
+      dbemt_vind (nb,nn,2) DBEMT filtered induced velocity (axial -a Vx, tangential a' Vy; read
+      only, used when opts[OPT_DBEMT]): replaces the quasi-steady a, a' before the skew
+      correction and the loads (AeroDyn order); NaN at a node = not initialised (quasi-steady).
     Outputs:
       out_node (nb,nn,N_NODE_OUT) columns N_*; out_force (nb,nn,6) force and moment per unit
       length [N/m, N m/m] (inertial); out_rotor (N_ROTOR_OUT,) total force, moment about
@@ -359,6 +369,7 @@ def bem_rotor(pos, frames, theta, chord, r_loc, dr, af_idx, v_wind, v_struct, hu
     ua_mode = opts[OPT_UA]
     induction = opts[OPT_INDUCTION] != 0
     use_cm = opts[OPT_USECM] != 0
+    dbemt = opts[OPT_DBEMT] != 0
     # skew geometry from the rotor-averaged inflow
     vn = v_disk[0] * shaft_axis[0] + v_disk[1] * shaft_axis[1] + v_disk[2] * shaft_axis[2]
     vip0 = v_disk[0] - vn * shaft_axis[0]
@@ -402,6 +413,11 @@ def bem_rotor(pos, frames, theta, chord, r_loc, dr, af_idx, v_wind, v_struct, hu
             else:
                 phi, a, ap, F, ok = math.atan2(Vx, Vy), 0.0, 0.0, 1.0, 0
             phi_root = phi
+            out_node[b, i, N_AQS] = a if F > 0.0 else 0.0
+            out_node[b, i, N_APQS] = ap if F > 0.0 else 0.0
+            if dbemt and induction and F > 0.0 and dbemt_vind[b, i, 0] == dbemt_vind[b, i, 0]:
+                a, ap = filtered_induction(dbemt_vind[b, i, 0], dbemt_vind[b, i, 1], Vx, Vy)
+                phi = math.atan2(Vx * (1.0 - a), Vy * (1.0 + ap))
             if ok == 1 and skew and chi0 > 1e-6 and a > 0.0:
                 # Pitt-Peters redistribution: azimuth of e_r (in-plane part) from the inflow
                 ern = er0 * shaft_axis[0] + er1 * shaft_axis[1] + er2 * shaft_axis[2]

@@ -3,7 +3,7 @@
 The rotor comes from an AeroDyn 15 main file (``aerodyn``, with its blade and airfoil files) or
 from a reference turbine shipped by the ``rosco`` package (``rosco: NREL-5MW``). The switches
 default to the AeroDyn file's own settings (TipLoss, HubLoss, TanInd, AIDrag/TIDrag, Skew_Mod,
-UA_Mod, TwrPotent, TwrAero, UseBlCm); give them in the deck to override.
+UA_Mod, TwrPotent, TwrAero, UseBlCm, DBEMT_Mod/tau1_const); give them in the deck to override.
 Rotor geometry that only the structure knows in a coupled run (hub radius, precone, tilt,
 overhang, hub height) is read from an ElastoDyn main file (``elastodyn``, default: the rosco
 preset's) or given explicitly; the coupled run uses the structure's node motion, the
@@ -52,6 +52,15 @@ BEM = {
                                   "steady-state limit without Mach correction (bl_steady: C_nalpha caps the "
                                   "attached normal force; no dynamics), or the file's UA_Mod (2 -> B-L steady "
                                   "state, 3 -> bl_steady, 4 HGM, 5 HGM without vortex lift, 6 Oye)"),
+    "dynamic_inflow": Field("choice", choices=("none", "dbemt_constant", "dbemt", "file"), default="file",
+                            description="dynamic inflow on the BEM induction (AeroDyn DBEMT, Oye's two filters, "
+                                        "k = 0.6, tau2 = (0.39 - 0.26 (r/R)^2) tau1): none (quasi-steady), "
+                                        "dbemt_constant (tau1 = dbemt_tau1; DBEMT_Mod 1/3), dbemt (tau1 = "
+                                        "1.1 R / ((1 - 1.3 min(a, 0.5)) U0) from the rotor-averaged induction "
+                                        "and disk-averaged wind; DBEMT_Mod 2), or file: the AeroDyn file's "
+                                        "DBEMT_Mod (Wake_Mod 1; v3 files WakeMod 2)"),
+    "dbemt_tau1": Field("float", "s", default=None, minimum=0.0, exclusive_minimum=True,
+                        description="tau1 of dynamic_inflow dbemt_constant (default: the AeroDyn file's tau1_const)"),
     "tower_influence": Field("choice", choices=("none", "potential", "potential_bak", "file"), default="file",
                              description="tower dam on the rotor inflow (AeroDyn TwrPotent 0/1/2)"),
     "tower_drag": Field("bool", default=None, description="aerodynamic drag loads on the tower (default: TwrAero)"),

@@ -51,6 +51,7 @@ from openfloat.core.contract import Context, Module, ModuleInit, PortSpec, State
 from openfloat.core.errors import DeckError
 from openfloat.core.mesh import LoadMesh
 from openfloat.modules.aero import bem as _bem
+from openfloat.modules.aero import dbemt as _dbemt
 from openfloat.modules.aero.channels import (N_ROTOR, NODE_QUANTITY_SPECS, ROTOR_CHANNELS, node_channel_spec,
                                              parse_node_channel)
 from openfloat.modules.aero.config import BEM as BEM_SCHEMA
@@ -81,6 +82,8 @@ class RotorSetup:
     tower_drag: bool
     elastodyn_file: str | None
     geometry: dict
+    dbemt_mode: int = 0          # dbemt.DBEMT_* (aero.dynamic_inflow)
+    tau1_const: float = 0.0      # s, tau1 of DBEMT_CONSTANT
 
 
 def _deck_error(config_file, lines, key, message, value=None, expected=None):
@@ -147,7 +150,9 @@ def setup_rotor(config: dict, *, file: str | None = None, lines: dict | None = N
     if ua is None:
         ua = ua_mode_from_file(ad.ua_mod)
     drag = config.get("drag_in_induction")
+    dbemt_mode, tau1_const = _dynamic_inflow(config, ad, file, lines)
     opts = _bem.default_options(
+        dbemt=dbemt_mode != _dbemt.DBEMT_NONE,
         tip_loss=pick("tip_loss", ad.tip_loss), hub_loss=pick("hub_loss", ad.hub_loss),
         tan_ind=pick("tangential_induction", ad.tan_ind),
         ai_drag=ad.ai_drag if drag is None else drag, ti_drag=ad.ti_drag if drag is None else drag,
@@ -170,7 +175,46 @@ def setup_rotor(config: dict, *, file: str | None = None, lines: dict | None = N
                           expected="TwrElev/TwrDiam/TwrCd in the AeroDyn file, or tower_influence: none, "
                                    "tower_drag: false")
     return RotorSetup(aerodyn=ad, model=model, ua_mode=ua, tower_model=tmodel, tower_drag=tdrag,
-                      elastodyn_file=ed_file, geometry=geo)
+                      elastodyn_file=ed_file, geometry=geo, dbemt_mode=dbemt_mode, tau1_const=tau1_const)
+
+
+def _file_number(opts: dict, key: str, ad, kind):
+    """A numeric AeroDyn keyword (None when absent or "default")."""
+    tok = opts.get(key)
+    if tok is None or str(tok).strip("\"'").lower() == "default":
+        return None
+    try:
+        return kind(float(tok))
+    except ValueError:
+        from openfloat.core.errors import DataFileError
+
+        raise DataFileError(f"{key} is not a number", file=str(ad.path), key=key, value=tok,
+                            expected="a number") from None
+
+
+def _dynamic_inflow(config: dict, ad, file, lines) -> tuple[int, float]:
+    """(DBEMT model, tau1_const) from aero.dynamic_inflow / dbemt_tau1 and the AeroDyn file."""
+    opts = ad.options
+    choice = config.get("dynamic_inflow", "file")
+    if choice == "none":
+        return _dbemt.DBEMT_NONE, 0.0
+    if choice == "dbemt":
+        mode = _dbemt.DBEMT_VARYING
+    elif choice == "dbemt_constant":
+        mode = _dbemt.DBEMT_CONSTANT
+    else:
+        key = "Wake_Mod" if "Wake_Mod" in opts else ("WakeMod" if "WakeMod" in opts else None)
+        mode = _dbemt.dbemt_mode_from_file(key, ad.wake_mod, _file_number(opts, "DBEMT_Mod", ad, int))
+    tau1 = 0.0
+    if mode == _dbemt.DBEMT_CONSTANT:
+        if config.get("dbemt_tau1") is not None:
+            tau1 = float(config["dbemt_tau1"])
+        else:
+            tau1 = _file_number(opts, "tau1_const", ad, float)
+            if tau1 is None or not tau1 > 0.0:
+                raise _deck_error(file, lines, "dbemt_tau1", "dynamic inflow with a constant tau1 needs tau1 > 0",
+                                  value=tau1, expected=f"aero.dbemt_tau1 [s] or tau1_const > 0 in {ad.path}")
+    return mode, tau1
 
 
 # ------------------------------------------------------------------------------ the module
@@ -224,6 +268,11 @@ class AeroParams:
     node_channel_specs: tuple
     blade_geo: np.ndarray         # (3, nn): crv, swp, twist (node_coupling.rotor_inflow)
     tower_table: np.ndarray       # (3, ne): tower_elev, tower_diam, tower_cd
+    dbemt_mode: int = 0           # dbemt.DBEMT_* (0: quasi-steady induction)
+    tau1_const: float = 0.0       # s
+    dbemt_span: np.ndarray | None = None     # (nb, nn) r / R_disk
+    dbemt_weights: np.ndarray | None = None  # (nb, nn) AeroDyn's a_bar weights
+    r_disk: float = 0.0           # m, largest node radius (AeroDyn R_disk)
 
 
 @dataclass
@@ -239,6 +288,13 @@ class AeroDiscrete:
     t_now: float = 0.0
     t_prev: float = 0.0
     ready: bool = False
+    # DBEMT (dbemt.py): filter output and intermediate induced velocity (NaN until the first
+    # commit), quasi-steady induced velocity of the last two committed steps, tau1 at t_now
+    vind: np.ndarray | None = None
+    vint: np.ndarray | None = None
+    vs_now: np.ndarray | None = None
+    vs_prev: np.ndarray | None = None
+    tau1: float = 0.0
 
 
 class AeroWork:
@@ -314,10 +370,16 @@ class AeroModule(Module):
             tower_cd=np.ascontiguousarray(tw.cd if tw is not None else [0.0, 0.0], dtype=float),
             node_channels=tuple(node_list), node_channel_specs=tuple(node_specs),
             blade_geo=None, tower_table=None)
+        r_loc = np.ascontiguousarray(np.tile(np.asarray(g.r, float), (nb, 1)))
         p = replace(p, blade_geo=np.ascontiguousarray(np.stack([p.crv, p.swp, p.twist])),
-                    tower_table=np.ascontiguousarray(np.stack([p.tower_elev, p.tower_diam, p.tower_cd])))
+                    tower_table=np.ascontiguousarray(np.stack([p.tower_elev, p.tower_diam, p.tower_cd])),
+                    dbemt_mode=setup.dbemt_mode, tau1_const=setup.tau1_const,
+                    dbemt_span=np.ascontiguousarray(r_loc / r_loc.max()), dbemt_weights=_dbemt.disk_weights(r_loc),
+                    r_disk=float(r_loc.max()))
         xd = AeroDiscrete(ua=np.zeros((nb, nn, UA_NX)), alpha_now=np.zeros((nb, nn)), alpha_prev=np.zeros((nb, nn)),
-                          U_now=np.zeros((nb, nn)), U_prev=np.zeros((nb, nn)), re_now=np.zeros((nb, nn)))
+                          U_now=np.zeros((nb, nn)), U_prev=np.zeros((nb, nn)), re_now=np.zeros((nb, nn)),
+                          vind=np.full((nb, nn, 2), np.nan), vint=np.full((nb, nn, 2), np.nan),
+                          vs_now=np.zeros((nb, nn, 2)), vs_prev=np.zeros((nb, nn, 2)))
         w = AeroWork(p)
         inputs = {"blade_pitch": p.pitch_default.copy()}
         w.blade_loads = DeferredLoadMesh(inputs, "blades")
@@ -355,7 +417,7 @@ class AeroModule(Module):
                       (p.n_blades, p.rtip, p.rhub, p.rho, model.kin_visc),
                       (model.skew_factor, pp.alpha, pp.cl, pp.cd, pp.cm, pp.sep, pp.tab_off, pp.af_off, pp.logre,
                        pp.ua),
-                      (ws.phi_guess, ws.node, ws.force, ws.rotor))
+                      (ws.node, ws.force, ws.rotor))
         w.mapped = True
 
     def _check_pitch(self, u, p, w, pitch):
@@ -415,7 +477,7 @@ class AeroModule(Module):
             ua_x = w.ua_eval
         nodes, rotor, polars, outs = w.bem_args
         _bem.bem_rotor(*nodes, hub.position[0], shaft, omega, v_disk, *rotor, p.opts if use_ua else p.opts_static,
-                       *polars, ua_x, a_prev, dt_ua, *outs)
+                       *polars, ua_x, a_prev, dt_ua, ws.phi_guess, xd.vind, *outs)
         bload, tload = w.blade_loads, w.tower_loads
         wt = u.get("wind_tower") if p.tower_drag else tower.velocity
         rotor_loads(ws.force, ws.dr, ws.pos, w.line, w.jmap, w.wmap, bl.position, tower.position, tower.velocity,
@@ -432,6 +494,11 @@ class AeroModule(Module):
 
     def update_states(self, t, dt, u_of_t, p, x, w):
         xd = x.xd
+        if xd.ready and p.dbemt_mode != _dbemt.DBEMT_NONE:
+            # AeroDyn DBEMT_UpdateStates: tau1 from the inputs at t, the quasi-steady induced velocity
+            # linear over [t, t + dt] (extrapolated from the last two committed steps)
+            _dbemt.dbemt_step_all(dt, xd.tau1, p.dbemt_span, xd.vs_prev, xd.vs_now, xd.t_now - xd.t_prev, xd.vind,
+                                  xd.vint)
         if not xd.ready or not (p.ua_mode == UA_BL or is_stateful(p.ua_mode)):
             return x            # static polars and the B-L steady states have no states to advance
         if p.ua_mode == UA_BL:
@@ -471,6 +538,16 @@ class AeroModule(Module):
         xd.re_now[:] = node[..., _bem.N_RE]
         xd.t_now = t
         w.ws.phi_guess[:] = node[..., _bem.N_PHI0]   # the root (not the skew-corrected phi)
+        if p.dbemt_mode != _dbemt.DBEMT_NONE:
+            xd.vs_prev[:] = xd.vs_now
+            ws = w.ws
+            a_bar, u0 = _dbemt.dbemt_inputs(node, _bem.N_AQS, _bem.N_APQS, _bem.N_VX, _bem.N_VY, p.dbemt_weights,
+                                            ws.wind, ws.vel, u["hub"].orientation[0][:, 0], xd.vs_now)
+            xd.tau1 = _dbemt.tau1_of(p.dbemt_mode, p.tau1_const, a_bar, u0, p.r_disk)
+            if not xd.ready:     # AeroDyn DBEMT_InitStates: the quasi-steady solution of the first step
+                xd.vs_prev[:] = xd.vs_now
+                xd.vind[:] = xd.vs_now
+                xd.vint[:] = xd.vs_now
         if not xd.ready:
             xd.alpha_prev[:] = xd.alpha_now
             xd.U_prev[:] = xd.U_now
@@ -512,4 +589,6 @@ class AeroModule(Module):
     def summary(self, p, x, w):
         return {"aero": {"rotor": str(p.setup.aerodyn.path), "n_nodes": p.n_nodes, "ua_mode": p.ua_mode,
                          "tower_influence": p.tower_model, "tower_drag": p.tower_drag,
+                         "dynamic_inflow": ("none", "dbemt_constant", "dbemt")[p.dbemt_mode],
+                         "dbemt_tau1_s": float(x.xd.tau1) if p.dbemt_mode != _dbemt.DBEMT_NONE else None,
                          "pitch_mismatch_deg": w.pitch_check}}

@@ -63,6 +63,7 @@ class BemWorkspace:
     ua_x: np.ndarray
     alpha_prev: np.ndarray
     phi_guess: np.ndarray
+    vind: np.ndarray       # (nb, nn, 2) DBEMT induced velocity (NaN: quasi-steady; bem_rotor)
     node: np.ndarray
     force: np.ndarray
     rotor: np.ndarray
@@ -78,7 +79,7 @@ class BemWorkspace:
                    dr=tile(g.weights),
                    af_idx=np.ascontiguousarray(np.tile(np.asarray(g.af_idx, np.int64), (nb, 1))),
                    ua_x=np.zeros((nb, nn, 4)), alpha_prev=np.zeros((nb, nn)),
-                   phi_guess=np.full((nb, nn), np.nan),
+                   phi_guess=np.full((nb, nn), np.nan), vind=np.full((nb, nn, 2), np.nan),
                    node=np.zeros((nb, nn, N_NODE_OUT)), force=np.zeros((nb, nn, 6)),
                    rotor=np.zeros(N_ROTOR_OUT))
 
@@ -194,7 +195,7 @@ def steady_loads(model: RotorModel, wind_speed: float, rpm: float, pitch_deg: fl
                   ws.vel, hub, xs, omega, v_disk, nb, rtip, g.hub_radius, model.rho,
                   model.kin_visc, opts, model.skew_factor, pp.alpha, pp.cl, pp.cd,
                   pp.cm, pp.sep, pp.tab_off, pp.af_off, pp.logre, pp.ua, ws.ua_x,
-                  ws.alpha_prev, 0.0, ws.phi_guess, ws.node, ws.force, ws.rotor)
+                  ws.alpha_prev, 0.0, ws.phi_guess, ws.vind, ws.node, ws.force, ws.rotor)
         T += ws.rotor[R_THRUST]
         Q += ws.rotor[R_TORQUE]
         P += ws.rotor[R_POWER]

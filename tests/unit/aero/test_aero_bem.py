@@ -172,7 +172,7 @@ def _kernel_call(model, *, yaw=0.0, tilt=0.0, azimuth=0.0, v_wind=8.0, v_extra=0
               ws.vel, hub, xs, om, np.array([v_wind - v_extra, 0.0, 0.0]), 3, g.rtip,
               g.hub_radius, model.rho, model.kin_visc, opts, bem.PITT_PETERS, pp.alpha, pp.cl,
               pp.cd, pp.cm, pp.sep, pp.tab_off, pp.af_off, pp.logre, pp.ua, ws.ua_x,
-              ws.alpha_prev, 0.0, ws.phi_guess, ws.node, ws.force, ws.rotor)
+              ws.alpha_prev, 0.0, ws.phi_guess, ws.vind, ws.node, ws.force, ws.rotor)
     return ws
 
 

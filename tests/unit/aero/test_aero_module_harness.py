@@ -231,11 +231,13 @@ def test_dynamic_stall_at_constant_inflow_gives_static_loads(tmp_path, ad):
 
 def test_aerodynamic_damping_below_rated(tmp_path, ad):
     """Work of the aerodynamic force on a rotor surging x = A sin(w t) at 8 m/s over one cycle is
-    negative (the rotor extracts energy from the motion) and equals -dT/dU pi A^2 w."""
+    negative (the rotor extracts energy from the motion) and equals -dT/dU pi A^2 w (quasi-steady
+    induction: dynamic_inflow none; the file's DBEMT would lag the induction by tau1 ~ 18 s)."""
     from openfloat.modules.aero.steady import steady_loads
     radii = (HUB_RADIUS + ad.blades[0].span).tolist()
     A, T = 1.0, 10.0
-    sim = _sim(tmp_path, {"rpm": 9.0, "radii": radii, "amplitude": A, "period": T}, t_max=T, dt=0.02)
+    sim = _sim(tmp_path, {"rpm": 9.0, "radii": radii, "amplitude": A, "period": T}, t_max=T, dt=0.02,
+               aero={"dynamic_inflow": "none"})
     res = sim.run()
     F, v = res.channel("HarnessFx"), res.channel("HarnessVx")
     work = np.trapezoid(F * v, res.time)
