@@ -7,7 +7,9 @@ which also reads the AeroDyn <= v3 switch names in their own meaning). What maps
 |---|---|
 | Wake_Mod (v3 WakeMod) 0 / 1 | aero.induction false / true (BEM with the file's TipLoss, HubLoss, TanInd, AIDrag, TIDrag) |
 | Wake_Mod 3 (OLAF) | refused: no free-vortex wake |
-| DBEMT_Mod (v3 WakeMod 2) | not modelled: quasi-steady induction (listed as dropped, printed at the run) |
+| DBEMT_Mod 1 / 3, tau1_const (Wake_Mod 1; v3 WakeMod 2) | aero.dynamic_inflow dbemt_constant, aero.dbemt_tau1 (3, the continuous form of the same filters, integrated exactly) |
+| DBEMT_Mod 2 (Wake_Mod 1; v3 WakeMod 2) | aero.dynamic_inflow dbemt (time-dependent tau1) |
+| DBEMT_Mod 0 / -1 (frozen wake: linearisation only) | aero.dynamic_inflow none |
 | Skew_Mod (v3 SkewMod) | aero.skew (Pitt/Peters skewed-wake correction) |
 | UA_Mod (v3 AFAeroMod/UAMod) | aero.unsteady 'file' (2 -> B-L steady state, 3 -> its steady state; docs/theory/aero.md) |
 | TwrPotent 0/1/2 | aero.tower_influence 'file' (none / potential / potential with Bak) |
@@ -49,6 +51,38 @@ def _int(mf: ModuleFile, *keys, default=None):
     return default, None
 
 
+def _map_dbemt(rec, ad: ModuleFile, deck: dict, wake: int, wkey: str | None) -> None:
+    """DBEMT_Mod / tau1_const -> aero.dynamic_inflow / aero.dbemt_tau1 (AeroDyn_IO's legacy logic:
+    v3 WakeMod 2 = DBEMT with DBEMT_Mod, WakeMod 1 = none; v4+ DBEMT_Mod applies with Wake_Mod 1)."""
+    dbemt, dkey = _int(ad, "DBEMT_Mod", default=0)
+    legacy = wkey == "WakeMod"
+    active = (wake == 2) if legacy else (wake in (1, 2))
+    src = ad.src(dkey) if dkey else ad.src(wkey) if wkey else None
+    if legacy and wake == 2 and dbemt is not None and dbemt < 0:
+        raise ad.unsupported(dkey, dbemt, "DBEMT_Mod >= 0 with the legacy WakeMod 2 (AeroDyn aborts too)")
+    if not active or dbemt in (0, None):
+        rec.put(deck, "aero.dynamic_inflow", "none", src)
+        return
+    if dbemt == -1:
+        rec.drop(ad.src(dkey), -1, "DBEMT_Mod -1 (frozen wake) is a linearisation option: quasi-steady "
+                                   "induction in time simulations (openfloat linearize freezes the wake itself)")
+        rec.put(deck, "aero.dynamic_inflow", "none", src)
+        return
+    if dbemt == 2:
+        rec.put(deck, "aero.dynamic_inflow", "dbemt", src)
+        return
+    if dbemt not in (1, 3):
+        raise ad.unsupported(dkey, dbemt, "-1, 0, 1, 2 or 3")
+    rec.put(deck, "aero.dynamic_inflow", "dbemt_constant", src)
+    tau = ad.raw("tau1_const") if ad.has("tau1_const") else None
+    if not (isinstance(tau, (int, float)) and not isinstance(tau, bool) and tau > 0):
+        raise ad.unsupported("tau1_const", tau, "tau1_const > 0 [s] with DBEMT_Mod 1 or 3")
+    rec.put(deck, "aero.dbemt_tau1", float(tau), ad.src("tau1_const"))
+    if dbemt == 3:
+        rec.substitute(f"{ad.path.name}: DBEMT_Mod 3 (continuous DBEMT, ABM4 in AeroDyn) -> the same filters with "
+                       "the exact update over each step (aero.dynamic_inflow dbemt_constant)")
+
+
 def map_aerodyn(ctx: FstContext, ad: ModuleFile, ed: ModuleFile, deck: dict) -> None:
     rec = ctx.record
     rec.put(deck, "aero.model", "bem", None)
@@ -59,13 +93,7 @@ def map_aerodyn(ctx: FstContext, ad: ModuleFile, ed: ModuleFile, deck: dict) -> 
         raise ad.unsupported(wkey, 3, "0 (no induction) or 1 (BEMT); OLAF free-vortex wakes are not available")
     if wake not in (0, 1, 2):
         raise ad.unsupported(wkey, wake, "0 or 1")
-    dbemt, dkey = _int(ad, "DBEMT_Mod", default=0)
-    if wkey == "WakeMod" and wake == 2:      # AeroDyn <= v3: WakeMod 2 = DBEMT
-        rec.drop(ad.src(wkey), 2, "dynamic BEMT (DBEMT) is not modelled: openfloat's BEM has quasi-steady "
-                                  "induction (an induction lag of the order of D/U is missing)")
-    elif wkey != "WakeMod" and wake == 1 and dbemt not in (0, None):
-        rec.drop(ad.src(dkey), dbemt, "dynamic BEMT (DBEMT) is not modelled: openfloat's BEM has quasi-steady "
-                                      "induction (an induction lag of the order of D/U is missing)")
+    _map_dbemt(rec, ad, deck, wake, wkey)
     shadow, skey = _int(ad, "TwrShadow", default=0)
     if shadow:
         rec.drop(ad.src(skey), shadow, "tower shadow downstream of the tower (Powles/Eames) is not modelled; "
