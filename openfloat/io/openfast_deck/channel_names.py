@@ -8,9 +8,14 @@ A name that is an openfloat channel itself needs no entry (it maps to itself). A
 renamed the rotor channels RtAero* -> RtFld*; both spellings are accepted.
 
 ``OTHER_UNIT`` lists OpenFAST names of quantities openfloat writes under another name *in another
-unit* (AeroDyn's RtFldFxh is in N, openfloat's RotThrust in kN): they are not aliased (the .out
-would carry OpenFAST's name over a value in other units); the importer names the openfloat
-channel in its message instead.
+unit*: they are not aliased (the .out would carry OpenFAST's name over a value in other units);
+the importer names the openfloat channel in its message instead. (Empty now: the aero module writes
+AeroDyn's RtFldFxh/Mxh/Pwr in N, N-m, W next to its RotThrust/RotTorq/RotPwr in kN, kN-m, kW.)
+
+ElastoDyn's RotThrust / RotTorq are the low-speed-shaft loads (structure channels LSShftFxa /
+LSShftTq); openfloat's own RotThrust / RotTorq are the aerodynamic ones (aero channels), so the
+ElastoDyn names are aliased to the structural channels: an imported deck's .out means what
+OpenFAST's does, and YAML decks keep the aerodynamic meaning.
 
 The synonym groups are those of OpenFAST's OutListParameters (as shipped with openfast_io in
 FAST_vars_out.py, where synonyms share one description; tests check every entry against it).
