@@ -185,3 +185,33 @@ def test_rigid_rotor_spin_up_shaft_torque():
     expected = Q - (j_rot + main.get("GenIner") * n_gear) * alpha
     assert mom @ x_s == pytest.approx(expected / 1e3, rel=1e-9)
     assert expected > 0.05 * Q
+
+
+@pytest.mark.slow
+@pytest.mark.reference
+@pytest.mark.turbines
+def test_rosco_nrel5mw_deck_shaft_loads_vs_openfast(tmp_path):
+    """The rosco NREL-5MW.fst imported unchanged, 60 s (rotor decelerating from 12.1 rpm): the
+    ElastoDyn RotTorq the deck asks for is the shaft torque (LSShftTq); its mean and standard
+    deviation against OpenFAST v5's output of the same deck (mean within 2 %, std within 15 %),
+    and RootMyc1 (blade root, c frame) within 2 %. YawBrMyp is not asserted: see the report in
+    docs/user/channels.md (aerodynamic nodding moment, not the channel's definition)."""
+    import warnings
+
+    from openfloat.core.paths import reference_root
+    from openfloat.io.out_file import read_out_dataframe
+    from openfloat.simulation import run
+
+    ref_file = reference_root() / "openfast_outputs" / "rosco_nrel5mw_land.out"
+    if not ref_file.is_file():
+        pytest.skip(f"OpenFAST reference output not found: {ref_file}")
+    ref = read_out_dataframe(ref_file)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        res = run(rosco_dir() / "NREL-5MW.fst", outdir=tmp_path, t_max=float(ref["Time"].iloc[-1]))
+    assert "RotTorq" in res.names
+    np.testing.assert_array_equal(res.channel("RotTorq"), res.channel("LSShftTq"))
+    for name, tol_std in (("RotTorq", 0.15), ("RootMyc1", 0.15)):
+        ours, theirs = res.channel(name), ref[name].to_numpy()
+        assert ours.mean() == pytest.approx(theirs.mean(), rel=0.02), name
+        assert ours.std() == pytest.approx(theirs.std(), rel=tol_std), name
