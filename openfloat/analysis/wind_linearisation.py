@@ -2,7 +2,7 @@
 
 Operating point (:func:`rotor_operating_point`)
     rotor speed Omega and collective pitch from the deck controller's steady solution
-    (:class:`openfloat.commands.steady.SteadySolver`, rigid rotor, uniform wind), or given. The
+    (:class:`openfloat.analysis.steady_operating_point.SteadySolver`, rigid rotor, uniform wind), or given. The
     flexible model is then put in quasi-static equilibrium at each blade-1 azimuth psi_k: all
     speeds zero except the rotor (generator azimuth speed Omega, drivetrain-torsion rate 0), and
     Newton on vdot(q, T_gen) = 0 over the enabled DOFs with the unknowns q (enabled, without the
@@ -142,7 +142,7 @@ def wind_linearisation_deck(deck, wind: float, *, rotor_speed_rpm: float, pitch_
 def rotor_operating_point(deck, wind: float, *, rotor_speed_rpm=None, pitch_deg=None) -> dict:
     """Steady operating point of the deck's rotor at ``wind`` (rigid rotor, deck controller) as a
     row of ``openfloat steady`` (RotSpeed rpm, BldPitch1 deg, GenTq kN-m, RotThrust kN, ...)."""
-    from openfloat.commands.steady import steady_table
+    from openfloat.analysis.steady_operating_point import steady_table
 
     path = deck.file if hasattr(deck, "file") else deck
     if rotor_speed_rpm is not None:
@@ -210,7 +210,7 @@ def _fd_matrix(sim, y, cols, h, n_state):
 
 def _torque_law(base, omega_rotor, pitch):
     """(N gear ratio, dT/dw_gen [N m s/rad], filter corner w_c [rad/s]) of the deck's baseline law."""
-    from openfloat.commands.steady import controller_from_deck
+    from openfloat.analysis.steady_operating_point import controller_from_deck
     from openfloat.modules.servo.baseline_controller import vs_torque_law
     from openfloat.modules.servo.config import build_servo_config
 
@@ -424,7 +424,7 @@ def aerodynamic_damping_estimate(deck, wind: float, *, frequency_hz: float, moda
     weights); s = hub translation along the shaft and theta' = rotor tilt rotation per unit modal
     coordinate; m the modal mass; omega = 2 pi f_n.
     """
-    from openfloat.commands.steady import SteadySolver
+    from openfloat.analysis.steady_operating_point import SteadySolver
     from openfloat.io.deck import load_deck
     from openfloat.modules.aero import bem as _bem
     from openfloat.modules.aero.module import setup_rotor

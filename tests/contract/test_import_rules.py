@@ -48,6 +48,17 @@ def test_glue_reaches_modules_only_through_the_registry():
         assert not eager_io, f"{f}: imports {eager_io} at import time"
 
 
+def test_only_the_cli_reaches_the_command_wrappers():
+    """openfloat/commands/* are thin CLI wrappers over analysis/ and modules/: nothing below the CLI
+    (analysis, campaign, glue, io, modules, core, the Python API) imports them or openfloat.cli."""
+    for f in PKG.rglob("*.py"):
+        rel = f.relative_to(PKG).as_posix()
+        if rel == "cli.py" or rel.startswith("commands/"):
+            continue
+        bad = [n for n in _imports(f) if n.startswith(("openfloat.commands", "openfloat.cli"))]
+        assert not bad, f"{f}: imports {bad} (move the code it needs below the CLI, e.g. into openfloat/analysis)"
+
+
 def test_import_openfloat_is_light():
     import subprocess
     import sys
