@@ -11,8 +11,9 @@ nodes: 25-43 numba arguments each) against the fused kernels on the packed buffe
   * one module evaluation as the glue makes it per right-hand side (calc_output, mass_and_forces,
     solve),
   * one full Simulation.rhs (structure alone) and one rk4 step (4 rhs),
-  * ElasticTurbine.record (41 channels, once per committed step): the fused kernel
-    (elastic_record) against the former numpy implementation (tests/unit/structure/record_reference).
+  * ElasticTurbine.record (once per committed step; the 41 base channels + the ElastoDyn load
+    channels): the fused kernel (elastic_record) against the former numpy implementation of the 41
+    base channels (tests/unit/structure/record_reference).
 Target: the structure evaluation under 50 microseconds.
 
     python benchmarks/bench_structure_step.py
@@ -152,7 +153,7 @@ def main():
     r = ab({"legacy": legacy, "fused": fused})
     parts = ab({"kin": kin_only, "mesh": meshes_only, "dyn": dyn_only, "solve": solve_only})
     glue = ab({"module": module_eval, "rhs": rhs}, n=300)
-    out_new, out_old = np.zeros(len(ALL)), np.zeros(len(ALL))
+    out_new, out_old = np.zeros(len(m.channels(p))), np.zeros(len(ALL))     # ElastoDyn load channels after ALL
     rec = ab({"rec_old": lambda: record_reference(u, p, st.x, w, out_old),
               "rec_new": lambda: m.record(0.0, u, None, p, st.x, w, out_new)}, n=300)
     med = {k2: float(np.median(v)) for d in (r, parts, glue, rec) for k2, v in d.items()}
@@ -167,7 +168,7 @@ def main():
     print(f"fused / unfused (median of interleaved runs): {med['fused'] / med['legacy']:.2f}; "
           f"target 50 us: fused step ratio {med['fused'] / 50:.2f}, module evaluation {med['module'] / 50:.2f}")
     print(f"rk4 step ~ {4 * med['rhs']:.0f} us (4 rhs); record fused / numpy {med['rec_new'] / med['rec_old']:.2f} "
-          f"(max channel difference {np.max(np.abs(out_new - out_old) / np.maximum(np.abs(out_old), 1.0)):.1e}, "
+          f"(max channel difference {np.max(np.abs(out_new[:len(ALL)] - out_old) / np.maximum(np.abs(out_old), 1.0)):.1e}, "
           f"relative to max(|channel|, 1))")
 
 
