@@ -54,7 +54,8 @@ for _k in (1, 2, 3):
     _ED.update({f"PtchPMzc{_k}": f"BldPitch{_k}", f"PtchPMzb{_k}": f"BldPitch{_k}", f"BlPitch{_k}": f"BldPitch{_k}"})
     _ED.update({f"RootFzb{_k}": f"RootFzc{_k}", f"RootMzb{_k}": f"RootMzc{_k}", f"TipRDzc{_k}": f"TwstDefl{_k}"})
     if _k > 1:
-        _ED.update({f"RootMIP{_k}": f"RootMxc{_k}", f"RootMOoP{_k}": f"RootMyc{_k}"})
+        _ED.update({f"RootMIP{_k}": f"RootMxc{_k}", f"RootMOoP{_k}": f"RootMyc{_k}",
+                    f"TipDxc{_k}": f"OoPDefl{_k}", f"TipDyc{_k}": f"IPDefl{_k}"})
 
 ALIASES: dict[str, dict[str, str]] = {
     "ElastoDyn": _ED,

@@ -91,9 +91,20 @@ def load_channels(n_blades: int, gages: tuple = ()) -> tuple:
     return tuple(specs)
 
 
+def motion_channels(n_blades: int) -> tuple:
+    """Nacelle IMU acceleration along ys/zs and the tip deflections of blades 2..N (after the load
+    channels)."""
+    specs = [ChannelSpec("NcIMUTAys", "m/s^2", "nacelle IMU acceleration along ys"),
+             ChannelSpec("NcIMUTAzs", "m/s^2", "nacelle IMU acceleration along zs")]
+    for k in range(2, n_blades + 1):
+        specs += [ChannelSpec(f"OoPDefl{k}", "m", f"blade {k} out-of-plane tip deflection (along xc{k})"),
+                  ChannelSpec(f"IPDefl{k}", "m", f"blade {k} in-plane tip deflection (along yc{k})")]
+    return tuple(specs)
+
+
 def channel_specs(n_blades: int, gages: tuple = ()) -> tuple:
     """Every channel of the flexible turbine, in record order."""
-    return ALL_CHANNELS + load_channels(n_blades, gages)
+    return ALL_CHANNELS + load_channels(n_blades, gages) + motion_channels(n_blades)
 
 DOF_NAMES_FIXED = ("PtfmSurge", "PtfmSway", "PtfmHeave", "PtfmRoll", "PtfmPitch", "PtfmYaw",
                    "TwFA1", "TwFA2", "TwSS1", "TwSS2", "NacYaw", "GeAz", "DrTr")

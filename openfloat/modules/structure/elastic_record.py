@@ -289,3 +289,14 @@ def record_channels(x, pitch, fb, ib, wb, gages, gage_l, sw, out):
         out[c] = (sw[0] * sw[3] + sw[1] * sw[4] + sw[2] * sw[5]) / 1e3
         out[c + 1] = (sw[0] * sw[6] + sw[1] * sw[7] + sw[2] * sw[8]) / 1e3
         out[c + 2] = (sw[0] * P_R[ip, 0, 2] + sw[1] * P_R[ip, 1, 2] + sw[2] * P_R[ip, 2, 2]) / 1e3
+    # nacelle IMU acceleration along ys, zs; blades 2..N tip deflections in their coned frames
+    c = c0 + 3 * gages.shape[0]
+    imu = ib[IH_IMU]
+    out[c] = _dot_col(R, ek.F_S, 1, P_acc[imu])
+    out[c + 1] = _dot_col(R, ek.F_S, 2, P_acc[imu])
+    for kb in range(1, nb):
+        fc, s0 = ek.F_C0 + kb, b0 + kb * (nbn + 1)
+        for i in range(3):
+            pt[i] = P_pos[s0 + nbn, i] - O[fc, i]
+        out[c + 2 * kb] = _dot_col(R, fc, 0, pt)
+        out[c + 2 * kb + 1] = _dot_col(R, fc, 1, pt)

@@ -215,3 +215,34 @@ def test_rosco_nrel5mw_deck_shaft_loads_vs_openfast(tmp_path):
         ours, theirs = res.channel(name), ref[name].to_numpy()
         assert ours.mean() == pytest.approx(theirs.mean(), rel=0.02), name
         assert ours.std() == pytest.approx(theirs.std(), rel=tol_std), name
+
+
+def test_blade_tip_deflections_all_blades_and_imu_under_yaw_acceleration():
+    """Blades 2..N deflected as blade 1 have its OoPDefl/IPDefl (rotational symmetry); a yaw
+    moment on the nacelle at rest: IMU acceleration = alpha e_z x r_imu along ys/zs, nacelle angular
+    acceleration alpha e_z along xs/ys/zs (shaft tilted by ShftTilt)."""
+    st = _structure({"flap1": True, "edge1": True, "nacelle_yaw": True}, azimuth=25.0)
+    p, w = st.p, st.w
+    x = st.x.x
+    for k in range(p.n_blades):
+        x[ek.I_BLADE + 3 * k:ek.I_BLADE + 3 * k + 3] = [1.2, 0.0, -0.4]
+    w.x_cached[:] = np.nan
+    st.u["yaw_moment"][0] = 5.0e6
+    ch, vd = _record(st)
+    for k in range(2, p.n_blades + 1):
+        assert ch[f"OoPDefl{k}"] == pytest.approx(ch["OoPDefl1"], rel=1e-9)
+        assert ch[f"IPDefl{k}"] == pytest.approx(ch["IPDefl1"], rel=1e-9)
+    assert abs(ch["OoPDefl1"]) > 0.5 and abs(ch["IPDefl1"]) > 0.1
+    # IMU: rigid nacelle yawing from rest about the tower axis through the tower top
+    main = _main()
+    alpha = vd[ek.I_YAW]
+    assert abs(alpha) > 0.0
+    tilt = np.radians(main.get("ShftTilt"))
+    r = np.array([main.get("NcIMUxn"), main.get("NcIMUyn"), main.get("NcIMUzn")])
+    a = np.cross([0.0, 0.0, alpha], r)
+    ys, zs = np.array([0.0, 1.0, 0.0]), np.array([-np.sin(tilt), 0.0, np.cos(tilt)])
+    xs = np.array([np.cos(tilt), 0.0, np.sin(tilt)])
+    assert ch["NcIMUTAys"] == pytest.approx(a @ ys, rel=1e-9, abs=1e-12)
+    assert ch["NcIMUTAzs"] == pytest.approx(a @ zs, rel=1e-9, abs=1e-12)
+    for name, axis in (("NcIMURAxs", xs), ("NcIMURAys", ys), ("NcIMURAzs", zs)):
+        assert ch[name] == pytest.approx(np.degrees(alpha * axis[2]), rel=1e-9, abs=1e-12), name
