@@ -11,9 +11,19 @@ its eigenvalues give
 
 Labels: the DOF group with the largest share of modal kinetic energy (M_ii |phi_i|^2), e.g.
 ``tower FA1``, ``platform pitch``, ``blade flap1 (collective)``; for blade groups the three
-blade amplitudes decide collective (same sign and size) or asymmetric. The rotor is analysed at
-rest at its deck azimuth unless ``rotor_speed_rpm`` is given (then the azimuth is frozen, the
-speed held, and the result is the instantaneous, non-MBC linearisation at that azimuth).
+blade amplitudes decide collective (same sign and size) or asymmetric.
+
+Rotor speed: ``rotor_speed_rpm`` if given, else the deck's initial rotor speed.
+* At rest (parked): linearised at the deck azimuth as above.
+* Spinning, generator-azimuth DOF on: the equations have azimuth-periodic coefficients, so one
+  azimuth's eigenvalues are meaningless (negative damping, mixed labels); the modes are those of
+  :func:`openfloat.analysis.wind_linearisation.linearize_wind` (``openfloat linearize --wind``):
+  multi-blade coordinates (Bir 2008) averaged over the azimuths, about the operating point at the
+  deck's steady wind speed, rotor speed and pitch (generator torque trimmed to hold the speed,
+  controller frozen; aerodynamic damping included when the deck has aero), A_inf when floating.
+* Spinning with the rotor speed held (generator DOF off): only an isolated rotor (no platform,
+  tower or yaw DOF, no gravity, no aero) is time-invariant in the rotating frame and linearised at
+  one azimuth; otherwise a DeckError points to ``openfloat linearize DECK --wind U``.
 """
 
 from __future__ import annotations
@@ -134,6 +144,11 @@ def modes(deck, *, rotor_speed_rpm: float | None = None, overrides: dict | None 
     y = np.array(st.x.x, float, copy=True)
     skip = []
     if "GeAz" in names:
+        rpm0 = rotor_speed_rpm if rotor_speed_rpm is not None else y[n + names.index("GeAz")] * 30.0 / math.pi
+        if abs(rpm0) > 1e-9:
+            spun = _spinning_rotor_modes(base, sim, names, float(rpm0))
+            if spun is not None:
+                return spun if n_max is None else spun[:n_max]
         gi = names.index("GeAz")
         skip = ["GeAz"]
         if rotor_speed_rpm is not None:
@@ -176,6 +191,46 @@ def modes(deck, *, rotor_speed_rpm: float | None = None, overrides: dict | None 
     return out
 
 
+def _spinning_rotor_modes(deck, sim, names, rpm: float) -> list[dict] | None:
+    """Modes of a spinning rotor (module docstring): MBC modes of ``linearize_wind``, None for an
+    isolated rotor held at constant speed (single-azimuth linearisation exact), DeckError otherwise."""
+    from openfloat.analysis.wind_linearisation import linearize_wind
+
+    st = sim.structure
+    enabled = np.asarray(st.module.enabled_dofs(st.p), bool)
+    has_aero = "aero" in deck.data
+    where = str(deck.file)
+    hint = (f"the rotor spins at {rpm:.4g} rpm: an eigen-analysis at one azimuth is not valid for a rotor coupled to "
+            "the tower/platform (azimuth-periodic equations); use `openfloat linearize DECK --wind U` (multi-blade "
+            "transformation over the azimuths) or park the rotor (structure.initial.rotor_speed: 0)")
+    if not enabled[names.index("GeAz")]:
+        fixed = any(enabled[i] for i, nm in enumerate(names) if nm.startswith(("Ptfm", "Tw")) or nm == "NacYaw")
+        if not fixed and float(deck.data["environment"].get("gravity", 9.80665)) == 0.0 and not has_aero:
+            return None
+        raise DeckError(hint + "; with the rotor speed held (generator DOF off) only an isolated rotor (no platform, "
+                        "tower, yaw DOF, no gravity, no aero) is analysed here", file=where,
+                        key="structure.dofs.generator", value=False, expected="true (or the rotor parked)")
+    wind = 0.0
+    if has_aero:
+        inflow = deck.data.get("inflow") or {}
+        if inflow.get("model") != "steady":
+            raise DeckError(hint + "; here the operating point needs a steady inflow", file=where, key="inflow.model",
+                            value=inflow.get("model"), expected="steady (or run `openfloat linearize DECK --wind U`)")
+        wind = float(inflow["speed"])
+        if not wind > 0.0:
+            raise DeckError(hint + "; the steady wind speed must be positive", file=where, key="inflow.speed",
+                            value=wind, expected="> 0 m/s")
+    pitch = float(np.degrees(np.mean(np.asarray(st.u["blade_pitch"], float))))
+    lw = linearize_wind(deck, wind, rotor_speed_rpm=rpm, pitch_deg=pitch, aero=has_aero)
+    mbc = {"wind": lw.wind, "rotor_speed_rpm": lw.rotor_speed_rpm, "pitch_deg": lw.pitch_deg,
+           "generator_torque": lw.generator_torque, "n_azimuth": len(lw.per_azimuth), "aero": has_aero}
+    return [{"frequency_hz": float(m.frequency_hz), "damping_ratio": float(m.damping_ratio), "label": m.label,
+             "added_mass": "A_inf", "iterations": 0, "converged": True,
+             "damped_frequency_hz": float(m.damped_frequency_hz),
+             "participation": {k: round(v, 4) for k, v in sorted(m.participation.items(), key=lambda kv: -kv[1])
+                               if v > 1e-3}, "mbc": mbc} for m in lw.modes]
+
+
 def find_mode(result: list[dict], label_start: str, *, nth: int = 0) -> dict:
     """The nth mode whose label starts with ``label_start`` (e.g. 'tower FA1')."""
     hits = [m for m in result if m["label"].startswith(label_start)]
@@ -192,6 +247,12 @@ def format_table(result: list[dict]) -> str:
         f = m["frequency_hz"]
         it = (f" {m.get('iterations', 0):>4d}" if wet else "") + ("" if m.get("converged", True) else " NOT CONVERGED")
         lines.append(f"{i:>3} {f:>10.4f} {1 / f if f > 0 else math.inf:>9.3f} {m['damping_ratio']:>9.4f}{it}  {m['label']}")
+    mbc = result[0].get("mbc") if result else None
+    if mbc:
+        lines.append(f"rotor spinning at {mbc['rotor_speed_rpm']:.4g} rpm, pitch {mbc['pitch_deg']:.4g} deg"
+                     + (f", wind {mbc['wind']:g} m/s (aerodynamic damping included)" if mbc["aero"] else ", no aero")
+                     + f": multi-blade coordinates averaged over {mbc['n_azimuth']} azimuths, controller frozen"
+                     " (as `openfloat linearize --wind`)")
     lines.append("added mass: " + ("A(w_n), B(w_n) at each mode's frequency (--added-mass infinite: A_inf)" if wet
                                    else "infinite-frequency A_inf (state space)"))
     return "\n".join(lines)

@@ -177,7 +177,9 @@ def steady_table(deck_path, winds, *, rpm: float | None = None, pitch: float | N
         raise DeckError("the deck has no aero section", file=str(deck.file), key="aero",
                         expected="aero: {model: bem, rosco: NREL-5MW | aerodyn: ...}")
     setup = setup_rotor(deck.data["aero"], file=str(deck.file), lines=deck.lines)
-    ctrl = controller_from_deck(deck)
+    servo_model = (deck.data.get("servo") or {}).get("model", "baseline")
+    # a prescribed rotor speed needs no controller (a DISCON deck is solved with the generator data left out)
+    ctrl = None if rpm is not None and servo_model != "baseline" else controller_from_deck(deck)
     solver = SteadySolver(setup.model, ctrl, n_azimuth=n_azimuth)
     rows = []
     for u in winds:

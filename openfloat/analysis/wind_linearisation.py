@@ -243,7 +243,13 @@ def linearize_wind(deck, wind: float, *, n_azimuth: int = 6, controller: str = "
         raise DeckError("controller must be 'frozen' or 'torque'", key="controller", value=controller,
                         expected="frozen | torque")
     base = load_deck(deck) if not hasattr(deck, "data") else deck
-    row = rotor_operating_point(base, wind, rotor_speed_rpm=rotor_speed_rpm, pitch_deg=pitch_deg)
+    if aero:
+        row = rotor_operating_point(base, wind, rotor_speed_rpm=rotor_speed_rpm, pitch_deg=pitch_deg)
+    elif rotor_speed_rpm is None:
+        raise DeckError("without aero the operating point needs the rotor speed", key="rotor_speed_rpm")
+    else:   # no aerodynamic torque: the speed and pitch as given, no generator torque
+        row = {"wind": float(wind), "RotSpeed": float(rotor_speed_rpm), "BldPitch1": float(pitch_deg or 0.0),
+               "GenTq": float("nan"), "Region": "prescribed"}
     rpm, pitch = float(row["RotSpeed"]), float(row["BldPitch1"])
     lin_deck, _ = wind_linearisation_deck(base, wind, rotor_speed_rpm=rpm, pitch_deg=pitch, aero=aero)
     sim = Simulation(lin_deck)

@@ -1,7 +1,9 @@
 """``openfloat modes DECK [--json] [--rpm RPM]``: natural frequencies of the linearised structure
 (with hydrostatics, added mass and mooring stiffness when the deck is floating); see
 openfloat.analysis.modes. JSON: a list of {frequency_hz, damping_ratio, label, added_mass, iterations};
-``--added-mass infinite`` gives the state-space modes with A_inf instead of A(w_n)."""
+``--added-mass infinite`` gives the state-space modes with A_inf instead of A(w_n). A spinning rotor
+(the deck's initial rotor speed or ``--rpm``) gives the multi-blade-coordinate modes of
+``openfloat linearize --wind`` at the deck's steady wind, or a refusal that points there."""
 
 from __future__ import annotations
 
@@ -26,7 +28,8 @@ def register(subparsers) -> None:
     p.add_argument("deck")
     p.add_argument("--json", action="store_true", help="print a JSON list of {frequency_hz, damping_ratio, label}")
     p.add_argument("--rpm", type=float, default=None,
-                   help="rotor speed [rpm] held during the linearisation (default: rotor at rest)")
+                   help="rotor speed [rpm] (default: the deck's initial rotor speed; spinning: multi-blade "
+                        "coordinates about the operating point, as `openfloat linearize --wind`)")
     p.add_argument("-n", type=int, default=None, help="print only the n lowest modes")
     p.add_argument("--added-mass", choices=("frequency", "infinite"), default="frequency",
                    help="floating decks: A(w_n), B(w_n) iterated at each mode's frequency (default) or the "
