@@ -63,7 +63,8 @@ inflow:
   seed: 11
 aero:
   model: bem
-  rosco: NREL-5MW        # AeroDyn 15 files of the rosco deck; switches (dynamic stall, tower) from the file
+  rosco: NREL-5MW        # AeroDyn 15 files of the rosco deck; switches (dynamic stall, tower, DBEMT_Mod 2
+                         # dynamic inflow: docs/theory/aero.md) from the file
 servo:
   model: baseline
   baseline: {preset: nrel5mw}
