@@ -285,13 +285,15 @@ class Simulation:
         n = st.x.x.size
         st.x.x = y[:n]
 
-    def rhs(self, t: float, y: np.ndarray, commit: bool = False, keep: frozenset = frozenset()) -> np.ndarray:
+    def rhs(self, t: float, y: np.ndarray, commit: bool = False, keep: frozenset = frozenset(),
+            reuse: tuple | None = None) -> np.ndarray:
         """dy/dt of the coupled continuous states: one input-output solve (returns a new array).
 
         With ``commit`` the structural motion meshes are refreshed with the solved accelerations
         (needed for outputs; loads never depend on them: acceleration-linear loads are Jacobians).
         Load modules named in ``keep`` are not evaluated: their outputs of the last evaluation at
-        the same (t, y) and inputs are reused (the re-solve after a commit, :meth:`_resolve_committed`)."""
+        the same (t, y) and inputs are reused (the re-solve after a commit, :meth:`_resolve_committed`).
+        ``reuse = (changed, before)`` decides that per module as the solve goes (see there)."""
         self.n_eval += 1
         st = self.structure
         stm = st.module
@@ -304,10 +306,18 @@ class Simulation:
         for name in self._point_ports:
             point_loads[name].fill(0.0)
         jac = {}
+        fresh = None if reuse is None else set(reuse[0])   # sections whose outputs may differ from `before`
+        self._kept = 0
         for slot in self.loaders:
-            if (slot.held and not commit) or slot.section in keep:
+            if (slot.held and not commit) or slot.section in keep or (
+                    fresh is not None and slot.section not in fresh and not self._inputs_changed(slot, fresh,
+                                                                                               reuse[1])):
                 out = slot.y                  # loose coupling (outputs of the committed step) or unchanged
+                if fresh is not None:
+                    self._kept += 1
             else:
+                if fresh is not None:
+                    fresh.add(slot.section)
                 for name, producer, src in slot.array_links:
                     slot.u[name] = producer.y[src]
                 out = slot.module.calc_output(t, slot.u, slot.p, slot.x, slot.w)
@@ -500,23 +510,28 @@ class Simulation:
         """Re-solve the committed step after on_step_committed changed outputs of ``changed``.
 
         A load module's outputs are a function of (t, its inputs, its states) and do not depend on
-        the structural accelerations (contract), so only the changed modules and the modules whose
-        array inputs changed (transitively, in evaluation order) are evaluated again; the others keep
-        the outputs of the commit evaluation at the same (t, y). A controller sample that changes the
-        generator torque thus costs one structural solve, not a full input-output solve. Signals are
-        compared bit for bit (``before``: the array outputs before the commit).
+        the structural accelerations (contract), so only the changed modules and the modules one of
+        whose array inputs now differs from its value in the commit evaluation are evaluated again
+        (decided in evaluation order as the solve goes: producers come first); the others keep the
+        outputs of the commit evaluation at the same (t, y). Signals are compared bit for bit
+        (``before``: the array outputs of the modules that act at a commit, before it); a module
+        evaluated again without such a copy counts as changed. A controller sample that changes the
+        generator torque but not the blade pitch thus costs one structural solve, not an aero one.
         """
-        dirty = {key for key, old in before.items()
-                 if key[0] in changed and np.asarray(self._slot_of[key[0]].y[key[1]]).tobytes() != old}
-        keep = set()
-        for slot in self.loaders:
-            if slot.section in changed or any((producer.section, src) in dirty
-                                              for _, producer, src in slot.array_links):
-                dirty.update((slot.section, name) for name in slot.array_outputs)
-            else:
-                keep.add(slot.section)
-        self.n_partial += bool(keep)
-        return self.rhs(t, y, commit=True, keep=frozenset(keep))
+        ydot = self.rhs(t, y, commit=True, reuse=(frozenset(changed), before))
+        self.n_partial += bool(self._kept)
+        return ydot
+
+    @staticmethod
+    def _inputs_changed(slot: ModuleSlot, fresh: set, before: dict) -> bool:
+        """Whether an array input of ``slot`` comes from a module evaluated again (or changed at the
+        commit) in this re-solve with a value other than ``before``'s (bit for bit)."""
+        for _, producer, src in slot.array_links:
+            if producer.section in fresh:
+                old = before.get((producer.section, src))
+                if old is None or np.asarray(producer.y[src]).tobytes() != old:
+                    return True
+        return False
 
     def _record(self, t: float) -> np.ndarray:
         row = self._row
