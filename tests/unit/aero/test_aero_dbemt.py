@@ -199,11 +199,9 @@ def harness(monkeypatch):
     return mod
 
 
-def _wind_step_run(tmp_path, harness, aero, t_step, U0, U1, ramp, t_max, dt, node):
+def _wind_step_deck(tmp_path, aero, t_step, U0, U1, ramp, t_max, dt, node):
     import yaml
-    from openfloat.glue.simulation import Simulation
     from openfloat.io.aerodyn import read_aerodyn
-    from openfloat.io.deck import load_deck
 
     ad = read_aerodyn(rosco_data.nrel5mw_aerodyn_file())
     radii = 1.5 + ad.blades[0].span
@@ -220,6 +218,14 @@ def _wind_step_run(tmp_path, harness, aero, t_step, U0, U1, ramp, t_max, dt, nod
                      "unsteady": "none", "skew": False, "node_channels": [ch], **aero}}
     f = tmp_path / f"deck_{aero.get('dynamic_inflow')}.yaml"
     f.write_text(yaml.safe_dump(deck))
+    return f, ch
+
+
+def _wind_step_run(tmp_path, harness, aero, t_step, U0, U1, ramp, t_max, dt, node):
+    from openfloat.glue.simulation import Simulation
+    from openfloat.io.deck import load_deck
+
+    f, ch = _wind_step_deck(tmp_path, aero, t_step, U0, U1, ramp, t_max, dt, node)
     sim = Simulation(load_deck(f))
     res = sim.run()
     slot = next(s for s in sim.slots if s.section == "aero")
@@ -265,3 +271,24 @@ def test_wind_step_gives_the_induction_lag_of_the_filters(tmp_path, harness):
     assert abs(T_dy[i_after] / T_qs[i_after] - 1.0) > 3e-3
     assert T_dy[-1] == pytest.approx(T_qs[-1], rel=2e-3)
     assert slot.x.xd.tau1 == tau1
+
+
+@pytest.mark.skipif(not rosco_data.rosco_available(), reason="rosco package not installed: NREL 5-MW AeroDyn files")
+@pytest.mark.parametrize("choice", ["none", "dbemt"])
+def test_restart_in_the_dbemt_transient_reproduces_the_run(tmp_path, harness, choice):
+    """The DBEMT states are discrete states of the module: a checkpoint written during the induction
+    lag and resumed gives the uninterrupted run (time-varying tau1, wind step at 1 s), as without DBEMT.
+    Round-off: the BEM warm start (workspace, not checkpointed) converges to the solver tolerance, and
+    the rotating hub-frame moments of the symmetric rotor (RtFldMyh/Mzh) are cancellation residues."""
+    from openfloat.simulation import run
+
+    f, _ = _wind_step_deck(tmp_path, {"dynamic_inflow": choice}, 1.0, 8.0, 10.0, 0.2, 6.0, 0.05, 13)
+    full = run(f)
+    run(f, outdir=tmp_path / "a", checkpoint_every=2.5)
+    resumed = run(f, outdir=tmp_path / "b", restart=tmp_path / "a" / f"{f.stem}.chkp")
+    assert full.summary["aero"]["dynamic_inflow"] == choice
+    assert resumed.data.shape == full.data.shape
+    scale = np.abs(full.data).max(axis=0) + 1e-3
+    np.testing.assert_allclose(resumed.data / scale, full.data / scale, rtol=0, atol=2e-5)
+    for ch in ("AB1N014AxInd", "RotThrust", "RotTorq"):
+        np.testing.assert_allclose(resumed.channel(ch), full.channel(ch), rtol=1e-8)
