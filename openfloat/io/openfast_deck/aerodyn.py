@@ -55,6 +55,9 @@ def _map_dbemt(rec, ad: ModuleFile, deck: dict, wake: int, wkey: str | None) -> 
     """DBEMT_Mod / tau1_const -> aero.dynamic_inflow / aero.dbemt_tau1 (AeroDyn_IO's legacy logic:
     v3 WakeMod 2 = DBEMT with DBEMT_Mod, WakeMod 1 = none; v4+ DBEMT_Mod applies with Wake_Mod 1)."""
     dbemt, dkey = _int(ad, "DBEMT_Mod", default=0)
+    if dbemt not in (1, 3) and ad.has("tau1_const"):
+        rec.drop(ad.src("tau1_const"), ad.raw("tau1_const"), "tau1_const is used only with DBEMT_Mod 1 or 3 "
+                 "(AeroDyn ignores it here too)", significant=False)
     legacy = wkey == "WakeMod"
     active = (wake == 2) if legacy else (wake in (1, 2))
     src = ad.src(dkey) if dkey else ad.src(wkey) if wkey else None

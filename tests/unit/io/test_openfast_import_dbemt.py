@@ -43,6 +43,9 @@ def test_importer_maps_dbemt_mod(tmp_path):
         imp._map_dbemt(rec, _MF(vals), deck, vals[wkey], wkey)
         assert deck["aero"]["dynamic_inflow"] == choice, vals
         assert deck["aero"].get("dbemt_tau1") == tau, vals
+        # an unused tau1_const is listed (no effect), a used one is carried over
+        unused = [d for d in rec.dropped if d.source[2] == "tau1_const"]
+        assert len(unused) == (0 if tau is not None else 1) and all(not d.significant for d in unused)
         # the module resolves the same model from the file ('file')
         mode = dbemt.dbemt_mode_from_file(wkey, vals[wkey], vals["DBEMT_Mod"])
         assert mode == {"none": 0, "dbemt_constant": 1, "dbemt": 2}[choice]
