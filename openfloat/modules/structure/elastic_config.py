@@ -68,6 +68,10 @@ SCHEMA = {
     "tower_file": Field("str", default=None, description="ElastoDyn tower file (overrides TwrFile)"),
     "blade_files": Field("list", item_kind="str", default=None,
                          description="ElastoDyn blade file(s): one for all blades or one per blade (overrides BldFile)"),
+    "tower_base_height": Field("float", "m", default=None,
+                               description="tower base above MSL, replacing the file's TowerBsHt (e.g. a land-based "
+                               "file on a floater); the tower file's distributed properties span TowerHt - this, "
+                               "as in ElastoDyn"),
     "reference_point": Field("vector", "m", default=None, shape=(3,),
                              description="platform reference point (default PtfmRefxt, yt, zt of the file)"),
     "dofs": Field("section", default={}, schema={

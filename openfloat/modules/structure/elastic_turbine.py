@@ -300,6 +300,17 @@ def build_params(config: dict, context: Context):
     rotor_mass = sum(b.blade_mass + b.tip_mass for b in bmods) + G("HubMass")
     top_mass = rotor_mass + G("NacMass") + G("YawBrMass")
     tower_bs_ht = G("TowerBsHt")
+    if config.get("tower_base_height") is not None:  # a land-based ElastoDyn file on a floater
+        if config.get("tower_table") is not None:
+            raise DeckError("give the tower base either here or in tower_table.base_height", file=deck_file,
+                            key="structure.tower_base_height", value=config["tower_base_height"],
+                            expected="tower_base_height or tower_table, not both")
+        tower_bs_ht = float(config["tower_base_height"])
+        Lt = G("TowerHt") - tower_bs_ht
+        if Lt <= 0:
+            raise DeckError("tower base must be below the tower top", file=deck_file,
+                            key="structure.tower_base_height", value=tower_bs_ht,
+                            expected=f"< TowerHt = {G('TowerHt')} m of {main_path.name}")
     if config.get("tower_table") is not None:  # tower from a station table + beam-FE modes
         from openfloat.modules.structure.tower_from_table import elastodyn_tower_from_table
         tower = elastodyn_tower_from_table(config["tower_table"], main, bmods, n_nodes=nt, gravity=g, file=deck_file,
@@ -476,7 +487,8 @@ def build_params(config: dict, context: Context):
     summary = {"model": "elastic", "elastodyn": str(main_path), "tower_file": str(tower_path),
                "blade_files": [str(b) for b in blade_paths], "platform_mass_kg": float(ptfm_mass),
                "tower_mass_kg": float(tm.tower_mass), "rotor_mass_kg": float(rotor_mass),
-               "tower_top_mass_kg": float(top_mass), "enabled_dofs": [d for d, e in zip(dof_names(nb), enabled) if e],
+               "tower_top_mass_kg": float(top_mass), "tower_base_height_m": float(tower_bs_ht),
+               "tower_flex_length_m": float(Lt), "enabled_dofs": [d for d, e in zip(dof_names(nb), enabled) if e],
                "notes": list(main.notes)}
     if hasattr(tower, "summary"):
         summary["tower_table"] = tower.summary()
