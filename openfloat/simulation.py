@@ -38,14 +38,25 @@ def write_summary(summary: dict, path: str | Path) -> None:
 
 def run(deck: str | Path | Deck, *, outdir: str | Path | None = None, t_max: float | None = None,
         overrides: dict | None = None, progress=None, checkpoint_every: float | None = None,
-        restart: str | Path | None = None) -> RunResult:
+        restart: str | Path | None = None, skip_checks: tuple = ()) -> RunResult:
     """Run a deck; with ``outdir`` write <stem>.out and summary.json there.
 
     ``checkpoint_every`` [s] writes OUTDIR/<stem>.chkp periodically; ``restart`` continues from one.
+    Before the run, the deck sanity checks at t = 0 (openfloat.analysis.deck_sanity; ``skip_checks``
+    names checks not to run) print ``warning: ...`` lines on stderr and go to summary["sanity_warnings"].
     """
     if not isinstance(deck, Deck):
         deck = load_deck(deck, overrides=overrides)
     sim = Simulation(deck, t_max=t_max)
+    sanity = []
+    if restart is None:
+        import sys
+
+        from openfloat.analysis.deck_sanity import deck_warnings
+
+        sanity = deck_warnings(sim, skip=skip_checks)
+        for w in sanity:
+            print(f"warning: {w['message']}", file=sys.stderr)
     out_file = None
     if outdir is not None:
         outdir = Path(outdir)
@@ -57,6 +68,8 @@ def run(deck: str | Path | Deck, *, outdir: str | Path | None = None, t_max: flo
     result = sim.run(out_file=str(out_file) if out_file else None, progress=progress,
                      description=deck.data["description"] or deck.name, checkpoint_every=checkpoint_every,
                      checkpoint_file=ck_file, restart=str(restart) if restart else None)
+    if restart is None:
+        result.summary["sanity_warnings"] = sanity
     if deck.imported is not None:
         result.summary["openfast_import"] = deck.imported.summary()
     if outdir is not None:
@@ -95,7 +108,7 @@ def free_decay(deck: str | Path, dof: str, offset: float, *, t_max: float | None
         from openfloat.io.deck import merge
 
         over = merge(over, overrides)
-    result = run(deck, t_max=t_max, overrides=over)
+    result = run(deck, t_max=t_max, overrides=over, skip_checks=("far_from_equilibrium",))   # the offset is wanted
     if result.diverged is not None:
         raise result.diverged
     x = result.channel(DOF_CHANNEL[dof])
