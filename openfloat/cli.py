@@ -137,7 +137,7 @@ def cmd_report(args) -> int:
 
 # subcommand modules with a register(subparsers) function; imported only if present
 COMMAND_MODULES = ("openfloat.commands.modes", "openfloat.commands.linear", "openfloat.commands.hydro",
-                   "openfloat.commands.steady")
+                   "openfloat.commands.steady", "openfloat.commands.examples")
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -197,14 +197,24 @@ def main(argv: list[str] | None = None) -> int:
     try:
         return args.func(args)
     except DeckError as exc:
-        print(f"error: {exc}", file=sys.stderr)
+        _error(exc)
         return 2
     except SimulationDiverged as exc:
         print(f"error: {exc}", file=sys.stderr)
         return 3
     except OpenfloatError as exc:
-        print(f"error: {exc}", file=sys.stderr)
+        _error(exc)
         return 2
+
+
+def _error(exc) -> None:
+    """Print an input error; a missing reference-data path gets a hint on $OPENFLOAT_REFERENCE."""
+    from openfloat.core.paths import reference_hint
+
+    print(f"error: {exc}", file=sys.stderr)
+    hint = reference_hint(str(exc))
+    if hint:
+        print(f"hint: {hint}", file=sys.stderr)
 
 
 if __name__ == "__main__":

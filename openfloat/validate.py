@@ -19,7 +19,7 @@ from pathlib import Path
 import yaml
 
 from openfloat.core.errors import DeckError
-from openfloat.core.paths import PROJECT_ROOT, reference_root
+from openfloat.core.paths import ENV_VAR, reference_root, shipped_path
 
 
 def published_file() -> Path:
@@ -39,13 +39,15 @@ def _lookup(tree: dict, dotted: str, file: Path):
 def run_validation(names: list[str] | None = None, *, cases_dir: str | Path | None = None) -> list[dict]:
     from openfloat.simulation import free_decay
 
-    root = Path(cases_dir) if cases_dir else PROJECT_ROOT / "validation"
+    root = Path(cases_dir) if cases_dir else shipped_path("validation")
     available = sorted(p.name for p in root.iterdir() if (p / "checks.yaml").is_file()) if root.is_dir() else []
     names = names or available
     pub_file = published_file()
     if not pub_file.is_file():
-        raise DeckError("published reference figures not found", file=str(pub_file),
-                        expected="../shared/validation/published.yaml or $OPENFLOAT_PUBLISHED")
+        raise DeckError("published reference figures not found (they are shared data, not part of the openfloat "
+                        "package)", file=str(pub_file),
+                        expected=f"published.yaml at $OPENFLOAT_PUBLISHED, or in validation/ next to the reference "
+                                 f"folder ${ENV_VAR} (now {reference_root()})")
     published = yaml.safe_load(pub_file.read_text())
     rows = []
     modes_cache: dict = {}
