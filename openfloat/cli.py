@@ -45,16 +45,22 @@ def cmd_run(args) -> int:
 
     deck = _load(args)          # validated before the progress bar is drawn
     progress = _progress_bar()
-    with progress:
-        task = progress.add_task(Path(args.deck).stem, total=1.0, speed="")
-        t0 = time.perf_counter()
+    task = []                   # the bar starts with the time loop: module set-up errors and the deck
+    t0 = time.perf_counter()    # sanity warnings are printed without an empty bar above them
 
-        def update(t, t_max):
-            wall = time.perf_counter() - t0
-            progress.update(task, completed=t, total=t_max, speed=f"{t / wall:6.1f}x real time" if wall > 0 else "")
+    def update(t, t_max):
+        if not task:
+            progress.start()
+            task.append(progress.add_task(Path(args.deck).stem, total=t_max, speed=""))
+        wall = time.perf_counter() - t0
+        progress.update(task[0], completed=t, total=t_max, speed=f"{t / wall:6.1f}x real time" if wall > 0 else "")
 
+    try:
         result = run(deck, outdir=args.outdir, t_max=args.tmax, progress=update,
                      checkpoint_every=args.checkpoint_every, restart=args.restart)
+    finally:
+        if task:
+            progress.stop()
     s = result.summary
     print(f"wrote {result.out_file} and {Path(args.outdir) / 'summary.json'}")
     if result.diverged is not None:
