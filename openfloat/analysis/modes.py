@@ -19,8 +19,9 @@ Rotor speed: ``rotor_speed_rpm`` if given, else the deck's initial rotor speed.
   azimuth's eigenvalues are meaningless (negative damping, mixed labels); the modes are those of
   :func:`openfloat.analysis.wind_linearisation.linearize_wind` (``openfloat linearize --wind``):
   multi-blade coordinates (Bir 2008) averaged over the azimuths, about the operating point at the
-  deck's steady wind speed, rotor speed and pitch (generator torque trimmed to hold the speed,
-  controller frozen; aerodynamic damping included when the deck has aero), A_inf when floating.
+  deck's steady wind speed (a turbulent box: its mean wind, uniform), rotor speed and pitch
+  (generator torque trimmed to hold the speed, controller frozen; aerodynamic damping included
+  when the deck has aero), A_inf when floating.
 * Spinning with the rotor speed held (generator DOF off): only an isolated rotor (no platform,
   tower or yaw DOF, no gravity, no aero) is time-invariant in the rotating frame and linearised at
   one azimuth; otherwise a DeckError points to ``openfloat linearize DECK --wind U``.
@@ -213,10 +214,11 @@ def _spinning_rotor_modes(deck, sim, names, rpm: float) -> list[dict] | None:
     wind = 0.0
     if has_aero:
         inflow = deck.data.get("inflow") or {}
-        if inflow.get("model") != "steady":
-            raise DeckError(hint + "; here the operating point needs a steady inflow", file=where, key="inflow.model",
-                            value=inflow.get("model"), expected="steady (or run `openfloat linearize DECK --wind U`)")
-        wind = float(inflow["speed"])
+        if inflow.get("model") not in ("steady", "turbulent_box"):
+            raise DeckError(hint + "; here the operating point needs a steady inflow or a turbulent box's mean wind",
+                            file=where, key="inflow.model", value=inflow.get("model"),
+                            expected="steady | turbulent_box (or run `openfloat linearize DECK --wind U`)")
+        wind = float(inflow["speed"] if inflow["model"] == "steady" else inflow["mean_speed"])
         if not wind > 0.0:
             raise DeckError(hint + "; the steady wind speed must be positive", file=where, key="inflow.speed",
                             value=wind, expected="> 0 m/s")
