@@ -61,7 +61,16 @@ def deck_warnings(sim, *, skip=(), force_share: float = FORCE_SHARE,
     finally:
         st.x.x = orig                                     # the same array object, values unchanged
         sim.n_eval, sim.n_partial = n_eval, n_partial
-    return out
+    return [{k: _plain(v) for k, v in w.items()} for w in out]
+
+
+def _plain(v):
+    """JSON-ready value (numpy scalars and arrays to Python floats and lists)."""
+    if isinstance(v, (list, tuple, np.ndarray)):
+        return [_plain(x) for x in v]
+    if isinstance(v, (np.floating, np.integer)):
+        return v.item()
+    return v
 
 
 def _slot(sim, section):

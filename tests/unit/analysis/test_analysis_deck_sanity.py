@@ -74,6 +74,7 @@ def test_dt_above_the_stable_step_names_the_mooring(tmp_path):
     omega = math.sqrt(4 * EA / 79.9 / MASS)
     w = warnings_of(tlp_deck(tmp_path, dt=0.5, integrator="rk4", name="coarse"))["dt_above_stable_step"]
     assert w["module"] == "mooring"
+    json.dumps(w)                                  # plain JSON values (campaign result files)
     assert w["stable_dt_s"] == pytest.approx(math.sqrt(8.0) / omega, rel=0.01)
     assert "mooring" in w["message"] and "generalized_alpha" in w["message"]
     assert "dt_above_stable_step" not in warnings_of(tlp_deck(tmp_path, dt=0.1, integrator="rk4", name="fine"))
