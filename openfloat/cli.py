@@ -175,7 +175,8 @@ def build_parser() -> argparse.ArgumentParser:
     v = sub.add_parser("validate", help="run the validation cases and compare with published figures")
     v.add_argument("names", nargs="*")
     v.add_argument("--json", action="store_true")
-    v.add_argument("--cases-dir", default=None, help="folder of validation cases (default: the project's validation/)")
+    v.add_argument("--cases-dir", default=None,
+                   help="folder of validation cases (default: the checkout's validation/, else the package's copy)")
     v.set_defaults(func=cmd_validate)
     c = sub.add_parser("campaign", help="run a design-load-case campaign (see docs/user/campaigns.md)",
                        add_help=False)
