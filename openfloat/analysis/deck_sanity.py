@@ -32,6 +32,8 @@ import math
 
 import numpy as np
 
+from openfloat.core.errors import OpenfloatError
+
 CHECKS = ("slack_at_start", "far_from_equilibrium", "dt_above_stable_step", "wave_frequencies_outside_potential_flow")
 FORCE_SHARE = 0.05
 WAVE_ENERGY_SHARE = 0.01
@@ -49,15 +51,18 @@ def deck_warnings(sim, *, skip=(), force_share: float = FORCE_SHARE,
     keep = frozenset(s.section for s in sim.loaders if s.section == "servo")
     out: list[dict] = []
     try:
-        sim.rhs(0.0, y0, commit=True, keep=keep)
-        if "slack_at_start" not in skip:
-            out += _slack(sim)
-        if "far_from_equilibrium" not in skip:
-            out += _equilibrium(sim, force_share)
-        if "wave_frequencies_outside_potential_flow" not in skip:
-            out += _waves(sim, wave_energy_share)
-        if "dt_above_stable_step" not in skip:
-            out += _stable_step(sim, y0, keep)
+        sim.rhs(0.0, y0, commit=True, keep=keep)        # fails as the run's first solve would
+        checks = {"slack_at_start": lambda: _slack(sim),
+                  "far_from_equilibrium": lambda: _equilibrium(sim, force_share),
+                  "wave_frequencies_outside_potential_flow": lambda: _waves(sim, wave_energy_share),
+                  "dt_above_stable_step": lambda: _stable_step(sim, y0, keep)}
+        for name, check in checks.items():
+            if name in skip:
+                continue
+            try:
+                out += check()
+            except (OpenfloatError, np.linalg.LinAlgError, FloatingPointError, ValueError) as exc:
+                out.append({"check": name, "module": "-", "message": f"check {name} could not be made: {exc}"})
     finally:
         st.x.x = orig                                     # the same array object, values unchanged
         sim.n_eval, sim.n_partial = n_eval, n_partial
