@@ -24,9 +24,12 @@ def test_held_module_evaluated_once_per_step_and_lags_by_one_step(tmp_path, monk
     deck = yaml.safe_load(path.read_text())
     deck["simulation"]["hold_within_step"] = ["hydro"]
     path.write_text(yaml.safe_dump(deck))
+    run(path, t_max=dt)                       # init, the pre-run deck checks and one step
+    calls_one_step = calls["n"]
+    calls["n"] = 0
     res = run(path)
     n_steps = int(round(20.0 / dt))
-    assert calls["n"] == n_steps + 1          # only the committed evaluations
+    assert calls["n"] - calls_one_step == n_steps - 1     # one evaluation per further committed step
     dec = decay_analysis(res.time, res.channel("PtfmHeave"))
     # a spring force held over the step is a lag of ~dt/2: the period stays within 0.1 %
     assert dec.period_s == pytest.approx(2 * np.pi * np.sqrt(m / k), rel=1e-3)
