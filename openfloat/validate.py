@@ -244,8 +244,10 @@ def openfast_rows(name: str, case: Path, spec: dict, *, outdir: str | Path | Non
     rows = []
     for c in cmp:
         mean_tol = MEAN_TOL if c.mean_error_kind == "relative" else None
+        rel = c.mean_error if mean_tol else ((c.ours_mean - c.openfast_mean) / abs(c.openfast_mean)
+                                             if c.openfast_mean else float("nan"))
         rows.append({"case": name, "quantity": f"{c.channel} mean", "reference": c.openfast_mean,
-                     "computed": c.ours_mean, "rel_error": c.mean_error if mean_tol else 0.0,
+                     "computed": c.ours_mean, "rel_error": rel,
                      "abs_error": c.ours_mean - c.openfast_mean, "tolerance": mean_tol,
                      "criterion": c.mean_error_kind, "passed": c.mean_ok})
         if c.std_error is not None:
