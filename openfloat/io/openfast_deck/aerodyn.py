@@ -11,7 +11,8 @@ which also reads the AeroDyn <= v3 switch names in their own meaning). What maps
 | DBEMT_Mod 2 (Wake_Mod 1; v3 WakeMod 2) | aero.dynamic_inflow dbemt (time-dependent tau1) |
 | DBEMT_Mod 0 / -1 (frozen wake: linearisation only) | aero.dynamic_inflow none |
 | Skew_Mod (v3 SkewMod) | aero.skew (Pitt/Peters skewed-wake correction) |
-| UA_Mod (v3 AFAeroMod/UAMod) | aero.unsteady 'file' (2 -> B-L steady state, 3 -> its steady state; docs/theory/aero.md) |
+| UA_Mod (v3 AFAeroMod/UAMod) 3 | aero.unsteady bl (B-L Minnema/Pierce with its dynamics, as AeroDyn runs it; docs/theory/tower_load_spectra.md) |
+| UA_Mod, other values | aero.unsteady 'file' (2 -> B-L steady state, 4/5 HGM, 6 Oye; docs/theory/aero.md) |
 | TwrPotent 0/1/2 | aero.tower_influence 'file' (none / potential / potential with Bak) |
 | TwrShadow 1/2 | not modelled (listed as dropped) |
 | TwrAero | aero.tower_drag 'file' |
@@ -86,6 +87,20 @@ def _map_dbemt(rec, ad: ModuleFile, deck: dict, wake: int, wkey: str | None) -> 
                        "the exact update over each step (aero.dynamic_inflow dbemt_constant)")
 
 
+def _map_unsteady(rec, ad: ModuleFile, deck: dict) -> None:
+    """UA_Mod 3 (v3: AFAeroMod 2 with UAMod 3) -> aero.unsteady bl: the discrete Beddoes-Leishman model
+    (Minnema/Pierce) with its dynamics, as AeroDyn runs it (a YAML deck's ``unsteady: file`` keeps the
+    steady-state limit for UA_Mod 3). Against OpenFAST v5 on the same decks, 450-600 s of the operating
+    MIT/NREL TLP: TwrBsMyt std -22 % -> -3 %, 0.15-0.3 Hz band -25 % -> -3 %, 0.7-2 Hz -37 % -> +5 %; rosco
+    land NREL 5-MW, 8 m/s: TwrBsMyt std -7 % -> -1 % (docs/theory/tower_load_spectra.md). Other values stay
+    'file' (the module's own mapping)."""
+    if ad.has("AFAeroMod") and _int(ad, "AFAeroMod", default=1)[0] == 1:
+        return
+    ua, ukey = _int(ad, "UA_Mod", "UAMod", default=0)
+    if ua == 3:
+        rec.put(deck, "aero.unsteady", "bl", ad.src(ukey))
+
+
 def map_aerodyn(ctx: FstContext, ad: ModuleFile, ed: ModuleFile, deck: dict) -> None:
     rec = ctx.record
     rec.put(deck, "aero.model", "bem", None)
@@ -97,6 +112,7 @@ def map_aerodyn(ctx: FstContext, ad: ModuleFile, ed: ModuleFile, deck: dict) -> 
     if wake not in (0, 1, 2):
         raise ad.unsupported(wkey, wake, "0 or 1")
     _map_dbemt(rec, ad, deck, wake, wkey)
+    _map_unsteady(rec, ad, deck)
     shadow, skey = _int(ad, "TwrShadow", default=0)
     if shadow:
         rec.drop(ad.src(skey), shadow, "tower shadow downstream of the tower (Powles/Eames) is not modelled; "
