@@ -14,7 +14,7 @@ deck of the DTU 10-MW RWT, see operating/make_decks.py) two runs:
 Published (published.yaml dtu10mw_tlp.results, read at run time) beside ours in operating/results_<tag>.json,
 operating/report_<tag>.md and the figures operating/<tag>_*.png.
 
-    python validation/dtu10mw_tlp/run_operating_study.py                  # reduced: sea 1800 s, still 1200 s
+    python validation/dtu10mw_tlp/run_operating_study.py                  # reduced: sea 1000 s, still 800 s
     python validation/dtu10mw_tlp/run_operating_study.py --full           # the study's 3 h sea runs
     python validation/dtu10mw_tlp/run_operating_study.py --configs C1 --sea-tmax 300 --still-tmax 0
 
@@ -58,6 +58,20 @@ def pretension(deck) -> float:
     return float(t["ea"]) * (length / float(t["unstretched_length"]) - 1.0)
 
 
+def stiffer_tendons(deck_file: Path, ea_factor: float) -> dict:
+    """Sensitivity only (not a deck): the tendon entry with EA x ea_factor and L0 re-derived so that the
+    pretension T = EA (L / L0 - 1) is unchanged: raises the pitch (and heave) stiffness, leaves C1's surge
+    stiffness T / L as it is."""
+    import yaml
+
+    t = dict(yaml.safe_load(deck_file.read_text())["mooring"]["tendons"][0])
+    length = float(np.linalg.norm(np.subtract(t["anchor"], t["fairlead"])))
+    tension = float(t["ea"]) * (length / float(t["unstretched_length"]) - 1.0)
+    t["ea"] = float(t["ea"]) * ea_factor
+    t["unstretched_length"] = length / (1.0 + tension / t["ea"])
+    return {"mooring": {"tendons": [t]}}
+
+
 def band_share(t: np.ndarray, x: np.ndarray, f_lo: float, f_hi: float) -> float:
     """Share of the variance of x(t) between f_lo and f_hi [Hz] (Welch PSD, 200 s segments)."""
     from scipy.signal import welch
@@ -69,19 +83,21 @@ def band_share(t: np.ndarray, x: np.ndarray, f_lo: float, f_hi: float) -> float:
     return float(np.trapezoid(p[sel], f[sel]) / tot) if tot > 0 else 0.0
 
 
-def run_one(cid: str, kind: str, t_max: float, outdir: Path | None) -> dict:
-    from openfloat.io.deck import load_deck
+def run_one(cid: str, kind: str, t_max: float, outdir: Path | None, ea_factor: float = 1.0) -> dict:
+    from openfloat.io.deck import load_deck, merge
     from openfloat.simulation import run
 
-    over = {"environment": {"sea_state": {"waves": "still"}}} if kind == "still" else None
-    deck = load_deck(deck_path(cid), overrides=over)
+    over = {"environment": {"sea_state": {"waves": "still"}}} if kind == "still" else {}
+    if ea_factor != 1.0:
+        over = merge(over, stiffer_tendons(deck_path(cid), ea_factor))
+    deck = load_deck(deck_path(cid), overrides=over or None)
     t0 = time.perf_counter()
     r = run(deck, t_max=t_max, outdir=outdir)
     wall = time.perf_counter() - t0
     if r.diverged is not None:
         raise RuntimeError(f"{cid} {kind} diverged: {r.diverged}")
     t = r.time
-    out = {"config": cid, "kind": kind, "t_max_s": float(t[-1]), "wall_s": round(wall, 1),
+    out = {"config": cid, "kind": kind, "ea_factor": ea_factor, "t_max_s": float(t[-1]), "wall_s": round(wall, 1),
            "sim_to_wall": round(float(t[-1]) / wall, 2)}
     if kind == "still":
         sel = t >= t[-1] - min(WINDOW, 0.5 * t[-1])
@@ -120,7 +136,7 @@ def run_one(cid: str, kind: str, t_max: float, outdir: Path | None) -> dict:
 PITCH_FREQ_HZ = 0.2      # replaced by the measured parked pitch frequency in main()
 
 
-def parked_pitch_decay(cid: str = "C1") -> dict:
+def parked_pitch_decay(cid: str = "C1", ea_factor: float = 1.0) -> dict:
     """Pitch free decay of the operating model (rotor parked, still water, no aero): the pitch period the
     operating runs carry (elastic DTU tower), beside the rigid validation deck's 5.0 s and the basin 4.3 s."""
     import tempfile
@@ -133,12 +149,14 @@ def parked_pitch_decay(cid: str = "C1") -> dict:
     raw.update(inflow=None, aero=None, servo=None)          # removes the imported sections (import_as_base)
     raw["environment"]["sea_state"] = {"waves": "still"}
     raw["outputs"] = {"channels": ["PtfmPitch", "PtfmSurge"], "names": {}}
+    if ea_factor != 1.0:
+        raw["mooring"]["tendons"] = stiffer_tendons(deck_path(cid), ea_factor)["mooring"]["tendons"]
     raw["structure"].update(dofs={**raw["structure"]["dofs"], "generator": False}, initial={"rotor_speed": 0.0})
     with tempfile.TemporaryDirectory() as tmp:
         p = Path(tmp) / f"parked_{cid.lower()}.yaml"
         p.write_text(yaml.safe_dump(raw))
         r = free_decay(p, "pitch", 0.3, t_max=60.0)
-    return {"config": cid, "period_s": r["period_s"], "damping_ratio": r["damping_ratio"], "method": r["method"]}
+    return {"config": cid, "ea_factor": ea_factor, "period_s": r["period_s"], "damping_ratio": r["damping_ratio"], "method": r["method"]}
 
 
 def figures(res: dict, pub: dict, tag: str) -> list[str]:
@@ -246,6 +264,21 @@ def report(res: dict, pub: dict, tag: str, figs: list[str], args) -> str:
             L.append(f"| {c} | {nd[c]} | {r['surge_range_m']:.3f} | {r['window_s']:.0f} | {r['surge_mean_m']:.2f} | "
                      f"{r['pitch_std_deg']:.3f} | {r['rotspeed_std_rpm']:.3f} | {r['wall_s']:.0f} |")
         L.append("")
+    sens = res.get("sensitivity")
+    if sens:
+        L += [f"## Pitch-period sensitivity: tendon EA x {sens['ea_factor']} (not a deck)", "",
+              f"Parked pitch period {sens['pitch_decay']['period_s']:.3f} s (baseline "
+              f"{res['pitch_decay']['period_s']:.3f} s, basin 4.3 s); pretension unchanged.", "",
+              "| config | case | peak surge [m] | peak heave [m] | peak pitch [deg] | T1 range / T0 | "
+              "still-water surge range [m] | BldPitch1 std [deg] |", "|---|---|---|---|---|---|---|---|"]
+        for c in sorted(set(sens["sea"]) | set(sens["still"])):
+            for lab, src in (("baseline", res), ("EA x %g" % sens["ea_factor"], sens)):
+                sr, st = src["sea"].get(c), src["still"].get(c)
+                f = (lambda r, k, fmt: (fmt % r[k]) if r else "-")
+                L.append(f"| {c} | {lab} | {f(sr, 'surge_peak_m', '%.2f')} | {f(sr, 'heave_peak_m', '%.3f')} | "
+                         f"{f(sr, 'pitch_peak_deg', '%.2f')} | {f(sr, 't1_ratio_range', '%.3f')} | "
+                         f"{f(st, 'surge_range_m', '%.3f')} | {f(st, 'pitch_std_deg', '%.3f')} |")
+        L.append("")
     L += ["## Figures", ""] + [f"![{f}]({f})" for f in figs] + [""]
     return "\n".join(L)
 
@@ -253,10 +286,14 @@ def report(res: dict, pub: dict, tag: str, figs: list[str], args) -> str:
 def main(argv=None) -> int:
     global PITCH_FREQ_HZ
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--configs", nargs="+", default=list(CONFIGS), choices=CONFIGS)
-    ap.add_argument("--sea-tmax", type=float, default=1800.0, help="irregular-sea run length [s] (0: skip)")
-    ap.add_argument("--still-tmax", type=float, default=1200.0, help="still-water run length [s] (0: skip)")
+    ap.add_argument("--configs", nargs="*", default=list(CONFIGS), choices=CONFIGS)
+    ap.add_argument("--sea-tmax", type=float, default=1000.0, help="irregular-sea run length [s] (0: skip)")
+    ap.add_argument("--still-tmax", type=float, default=800.0, help="still-water run length [s] (0: skip)")
     ap.add_argument("--full", action="store_true", help="the study's 3 h (10800 s) sea runs")
+    ap.add_argument("--sensitivity-ea", type=float, default=2.0,
+                    help="sensitivity runs with the tendon EA x this (parked pitch period ~4.3 s, the basin's) for "
+                    "--sensitivity-configs; 0: none")
+    ap.add_argument("--sensitivity-configs", nargs="*", default=["C1"], choices=CONFIGS)
     ap.add_argument("--tag", default=None, help="name of the result files (default reduced / full)")
     ap.add_argument("--outdir", default=None, help="write each run's .out and summary.json below this folder")
     argv = list(sys.argv[1:] if argv is None else argv)
@@ -277,9 +314,24 @@ def main(argv=None) -> int:
             r = run_one(c, kind, tm, od)
             res[kind][c] = r
             print(json.dumps({k: v for k, v in r.items() if not k.startswith("_")}), flush=True)
+    if a.sensitivity_ea > 0 and a.sensitivity_configs:
+        k = a.sensitivity_ea
+        res["sensitivity"] = {"ea_factor": k, "pitch_decay": parked_pitch_decay("C1", k), "sea": {}, "still": {}}
+        print(f"sensitivity EA x {k}: parked pitch period {res['sensitivity']['pitch_decay']['period_s']:.3f} s",
+              flush=True)
+        for c in a.sensitivity_configs:
+            for kind, tm in (("sea", a.sea_tmax), ("still", a.still_tmax)):
+                if tm > 0:
+                    r = run_one(c, kind, tm, None, ea_factor=k)
+                    res["sensitivity"][kind][c] = r
+                    print(json.dumps({kk: v for kk, v in r.items() if not kk.startswith("_")}), flush=True)
     figs = figures(res, pub, tag)
-    clean = {k: ({c: {kk: vv for kk, vv in r.items() if not kk.startswith("_")} for c, r in v.items()}
-                 if k in ("sea", "still") else v) for k, v in res.items()}
+    def strip(v):
+        return {c: {kk: vv for kk, vv in r.items() if not kk.startswith("_")} for c, r in v.items()}
+
+    clean = {k: (strip(v) if k in ("sea", "still") else v) for k, v in res.items()}
+    if "sensitivity" in res:
+        clean["sensitivity"] = {k: (strip(v) if k in ("sea", "still") else v) for k, v in res["sensitivity"].items()}
     clean["published"] = pub["results"]
     (OPER / f"results_{tag}.json").write_text(json.dumps(clean, indent=1))
     (OPER / f"report_{tag}.md").write_text(report(res, pub, tag, figs, argv))

@@ -22,7 +22,11 @@
 #   InflowWind file's shear exponent 0), ramped from 8.0 m/s over 100.0 s from the
 #   file's initial rotor speed 9.6 rpm; steady, not turbulent, so that the surge oscillation the
 #   controller drives is not masked by turbulence (README.md).
-# - dt 0.025 s (the .fst: 0.0125 s); no hull viscous drag (not in validation/dtu10mw_tlp: radiation damping only).
+# - dt 0.025 s (the .fst: 0.0125 s).
+# - hull viscous drag (not in validation/dtu10mw_tlp, whose free decays do not need it): drag-only Morison
+#   members on the floater (D 18 m) and the submerged transition piece (D 9 m), Cd 0.6 as the MIT/NREL TLP's
+#   HydroDyn cylinder (../shared/reference/mit_nrel_tlp, SimplCd); spokes without drag. Without it the C1
+#   surge is damped by radiation only and the negative aerodynamic damping grows it to 58 m (README.md).
 openfloat: 1
 openfast: "{reference}/dtu10mw_rwt/openfast_v3/2_1SteadyWind10ms/DTU_10MW_RWT.fst"
 name: dtu10mw_tlp_operating_c5
@@ -71,6 +75,9 @@ hydro:
   hydrostatics: wamit
   added_mass: wamit_infinite
   radiation: {method: convolution, t_cut: 60.0}
+  members:              # viscous drag only (potential flow gives inertia/radiation); Cd of the MIT/NREL TLP
+    - {name: floater, joint1: [0.0, 0.0, -37.0], joint2: [0.0, 0.0, -12.0], diameter: 18.0, cd: 0.6, terms: drag_only}
+    - {name: transition_piece, joint1: [0.0, 0.0, -12.0], joint2: [0.0, 0.0, 0.0], diameter: 9.0, cd: 0.6, terms: drag_only}
 mooring:
   model: tendons
   tendons:

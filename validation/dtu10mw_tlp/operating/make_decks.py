@@ -40,6 +40,7 @@ TOWER_BASE = 20.0          # m: top of the transition piece (floater top -12 m +
 WIND = 15.0                # m/s: the study's negative-damping wind speed
 RAMP_START, RAMP_TIME = 8.0, 100.0
 DT = 0.025                 # s
+CD = "0.6"                 # transverse drag coefficient of the MIT/NREL TLP's HydroDyn cylinder (SimplCd)
 OMEGA_TABLE = np.round(np.arange(0.20, 2.5001, 0.025), 4)
 
 
@@ -156,7 +157,11 @@ def write_deck(cfg: dict, plat: dict, geo: dict, vdeck: dict, sea: dict, table: 
         f"#   InflowWind file's shear exponent 0), ramped from {RAMP_START} m/s over {RAMP_TIME} s from the",
         f"#   file's initial rotor speed 9.6 rpm; steady, not turbulent, so that the surge oscillation the",
         f"#   controller drives is not masked by turbulence (README.md).",
-        f"# - dt {DT} s (the .fst: 0.0125 s); no hull viscous drag (not in validation/dtu10mw_tlp: radiation damping only).",
+        f"# - dt {DT} s (the .fst: 0.0125 s).",
+        f"# - hull viscous drag (not in validation/dtu10mw_tlp, whose free decays do not need it): drag-only Morison",
+        f"#   members on the floater (D 18 m) and the submerged transition piece (D 9 m), Cd {CD} as the MIT/NREL TLP's",
+        f"#   HydroDyn cylinder (../shared/reference/mit_nrel_tlp, SimplCd); spokes without drag. Without it the C1",
+        f"#   surge is damped by radiation only and the negative aerodynamic damping grows it to 58 m (README.md).",
         "openfloat: 1",
         f"openfast: \"{FST}\"",
         f"name: dtu10mw_tlp_operating_{cid.lower()}",
@@ -201,6 +206,9 @@ def write_deck(cfg: dict, plat: dict, geo: dict, vdeck: dict, sea: dict, table: 
         f"  hydrostatics: {vdeck['hydro']['hydrostatics']}",
         f"  added_mass: {vdeck['hydro']['added_mass']}",
         f"  radiation: {_flow(vdeck['hydro']['radiation'])}",
+        "  members:              # viscous drag only (potential flow gives inertia/radiation); Cd of the MIT/NREL TLP",
+        "    - {name: floater, joint1: [0.0, 0.0, -37.0], joint2: [0.0, 0.0, -12.0], diameter: 18.0, cd: " + CD + ", terms: drag_only}",
+        "    - {name: transition_piece, joint1: [0.0, 0.0, -12.0], joint2: [0.0, 0.0, 0.0], diameter: 9.0, cd: " + CD + ", terms: drag_only}",
         "mooring:",
         "  model: tendons",
         "  tendons:",
