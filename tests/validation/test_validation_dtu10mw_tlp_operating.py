@@ -43,12 +43,12 @@ def study():
     sys.path.insert(0, str(CASE))
     sys.path.insert(0, str(OPER))
     try:
-        import make_decks
+        import make_operating_decks
         import run_operating_study
     finally:
         sys.path.remove(str(CASE))
         sys.path.remove(str(OPER))
-    return run_operating_study, make_decks
+    return run_operating_study, make_operating_decks
 
 
 def test_tendon_geometry_is_the_papers(pub, study):

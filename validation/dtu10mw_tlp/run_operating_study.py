@@ -1,7 +1,7 @@
 """DTU 10-MW TLP tendon-inclination study, operating, with the DTU 10-MW rotor (issue 15 item 3).
 
 For every tendon configuration C1-C5 of the study (operating/deck_c<k>.yaml, built on the user's OpenFAST
-deck of the DTU 10-MW RWT, see operating/make_decks.py) two runs:
+deck of the DTU 10-MW RWT, see operating/make_operating_decks.py) two runs:
 
 ``sea``    the deck as is: steady 15 m/s (ramped from 8 m/s over 100 s) and the study's irregular sea
            (JONSWAP Hs 10.74 m, Tp 12.4 s, gamma 0.9); statistics over t >= T_SKIP: peak surge

@@ -1,7 +1,7 @@
 # DTU 10-MW RWT (the user's OpenFAST v3.3 land-based deck, imported: elastic ElastoDyn turbine, AeroDyn 15,
 # ROSCO with the deck's own DISCON.IN) on the DTU 10-MW TLP of validation/dtu10mw_tlp, tendon configuration
 # C5 (maximum pitch, inclination 75.92 deg; lines meet the tower axis at z = 90.0 m (published 90.0 m)).
-# Written by make_decks.py (do not edit by hand); every number below is derived there:
+# Written by make_operating_decks.py (do not edit by hand); every number below is derived there:
 # - structure.tower_base_height 20.0 m: the DTU file's TowerBsHt is land-based (0 m); the tower base sits
 #   on the transition piece top (floater top -12 m + TP height 32 m, published.yaml prototype). TowerHt stays
 #   115.63 m so the hub stays at 119 m (published hub height); the tower file's distributed properties and

@@ -24,7 +24,7 @@ Sea: JONSWAP with the published gamma 0.9 (< 1, which the deck's ``jonswap`` ref
 given as a ``table`` spectrum: S(w) = A_g Hs^2 f(w / w_p) / w_p (openfloat.modules.hydro.spectra, exact
 normalisation A_g so that m0 = Hs^2 / 16).
 
-    python validation/dtu10mw_tlp/operating/make_decks.py
+    python validation/dtu10mw_tlp/operating/make_operating_decks.py
 """
 
 from __future__ import annotations
@@ -136,7 +136,7 @@ def write_deck(cfg: dict, plat: dict, geo: dict, vdeck: dict, sea: dict, table: 
         f"# DTU 10-MW RWT (the user's OpenFAST v3.3 land-based deck, imported: elastic ElastoDyn turbine, AeroDyn 15,",
         f"# ROSCO with the deck's own DISCON.IN) on the DTU 10-MW TLP of validation/dtu10mw_tlp, tendon configuration",
         f"# {cid} ({cfg['description']}, inclination {cfg['inclination_deg']} deg; {conv}).",
-        f"# Written by make_decks.py (do not edit by hand); every number below is derived there:",
+        f"# Written by make_operating_decks.py (do not edit by hand); every number below is derived there:",
         f"# - structure.tower_base_height {TOWER_BASE} m: the DTU file's TowerBsHt is land-based (0 m); the tower base sits",
         f"#   on the transition piece top (floater top -12 m + TP height 32 m, published.yaml prototype). TowerHt stays",
         f"#   115.63 m so the hub stays at 119 m (published hub height); the tower file's distributed properties and",
