@@ -127,6 +127,13 @@ class ServoWork:
     sampled_at_commit: bool = False
 
 
+def _generator_side(u, p, rotor_speed: float) -> float:
+    """Generator speed / gearbox ratio [rad/s]: the structure's HSS speed where it provides one (ElastoDyn's
+    HSS_Spd, which the DLL, the torque law and the electrical power use), else the rotor speed."""
+    g = u.get("generator_speed") if u else None
+    return float(g[0]) / p.gearbox_ratio if g is not None and g[0] == g[0] else rotor_speed
+
+
 class ServoModule(Module):
     name = "servo"
     config_schema = SCHEMA
@@ -135,6 +142,9 @@ class ServoModule(Module):
         PortSpec("nacelle", "motion", 1, description="tower top, nacelle orientation"),
         PortSpec("platform", "motion", 1, description="platform reference node (DISCON records 1001-1018)"),
         PortSpec("wind_hub", "array", shape=(3,), unit="m/s", description="wind velocity at the hub (optional)"),
+        PortSpec("generator_speed", "array", shape=(1,), unit="rad/s",
+                 description="generator (HSS) speed (optional; ServoDyn's HSS_Spd: with drivetrain torsion it differs "
+                             "from the gearbox ratio x rotor speed; without it that product is used)"),
     )
     output_ports = (
         PortSpec("generator_torque", "array", shape=(1,), unit="N m", description="generator torque, HSS"),
@@ -178,7 +188,8 @@ class ServoModule(Module):
                       np.zeros(nb), np.zeros(nb))
         if use_discon:
             w.discon, w.tmpdir = self._open_discon(cfg, nb, context)
-        inputs = {"hub": None, "nacelle": None, "platform": None, "wind_hub": np.zeros(3)}
+        inputs = {"hub": None, "nacelle": None, "platform": None, "wind_hub": np.zeros(3),
+                  "generator_speed": np.full(1, np.nan)}      # NaN: not provided (rigid structures)
         return ModuleInit(p, States(xd=xd), inputs, outputs, w)
 
     @staticmethod
@@ -256,30 +267,31 @@ class ServoModule(Module):
         cs.measure_drivetrain(hub.orientation[0], hub.angular_velocity[0], nac.orientation[0],
                               nac.angular_velocity[0], nac.acceleration[0], nac.angular_acceleration[0], m)
         rotor_speed = m[cs.M_ROTSPD]
+        gen_rotor = _generator_side(u, p, rotor_speed)     # generator speed / gearbox ratio
         hold = s.hold
         wind = u.get("wind_hub")
         hub_wind = math.hypot(wind[0], wind[1]) if wind is not None else 0.0
         if p.baseline:
-            cs.baseline_sample(tau, rotor_speed, s.act, p.pc, s.ctrl, w.ctrl_out, p.pm, s.modes, w.modes_out,
+            cs.baseline_sample(tau, gen_rotor, s.act, p.pc, s.ctrl, w.ctrl_out, p.pm, s.modes, w.modes_out,
                                p.pg, w.gen_out, w.meas_pitch, s.cmd, s.frozen)
             hold[H_TQ_DEM] = w.ctrl_out[0]
         else:
             if p.simple is not None:    # ServoDyn simple torque law, pitch held at the initial pitch
                 from openfloat.modules.servo.simple_torque import simple_torque
 
-                trq_dem, brake_req = simple_torque(p.gearbox_ratio * rotor_speed, p.simple), False
+                trq_dem, brake_req = simple_torque(p.gearbox_ratio * gen_rotor, p.simple), False
                 w.ext_pitch[:] = p.config.initial_pitch
             else:
-                trq_dem, brake_req = self._discon_sample(tau, rotor_speed, hub_wind, u, p, s, w)
+                trq_dem, brake_req = self._discon_sample(tau, rotor_speed, gen_rotor, hub_wind, u, p, s, w)
             hold[H_TQ_DEM] = trq_dem
             w.meas_pitch[:] = s.act[:, 0]
-            cs.modes_after_external(tau, p.gearbox_ratio * rotor_speed, w.meas_pitch, trq_dem, w.ext_pitch,
+            cs.modes_after_external(tau, p.gearbox_ratio * gen_rotor, w.meas_pitch, trq_dem, w.ext_pitch,
                                     p.pm, s.modes, w.modes_out, s.cmd, s.frozen)
             if brake_req:
                 w.modes_out[O_BRAKE] = 1.0
             from openfloat.modules.servo.generator import generator_outputs
 
-            generator_outputs(rotor_speed, w.modes_out[O_TORQUE], w.modes_out[O_CONTACTOR], w.modes_out[O_BRAKE],
+            generator_outputs(gen_rotor, w.modes_out[O_TORQUE], w.modes_out[O_CONTACTOR], w.modes_out[O_BRAKE],
                               p.pg, w.gen_out)
         mo = w.modes_out
         new_mode = mo[O_MODE]
@@ -292,17 +304,17 @@ class ServoModule(Module):
         hold[H_LOCKED] = mo[O_LOCKED]
         hold[H_MODE] = new_mode
         hold[H_ELEC_POWER] = w.gen_out[G_OUT_ELEC_POWER]
-        hold[H_GEN_SPEED] = p.gearbox_ratio * rotor_speed
+        hold[H_GEN_SPEED] = p.gearbox_ratio * gen_rotor
         hold[H_STUCK] = float(np.count_nonzero(s.frozen))
         hold[H_HUB_WIND] = hub_wind
 
-    def _discon_sample(self, tau, rotor_speed, hub_wind, u, p, s, w):
+    def _discon_sample(self, tau, rotor_speed, gen_rotor, hub_wind, u, p, s, w):
         from openfloat.core.frames import angles_from_matrix
         from openfloat.modules.servo.discon import DisconInputs
 
         m = w.meas
         hold = s.hold
-        wg = p.gearbox_ratio * rotor_speed
+        wg = p.gearbox_ratio * gen_rotor
         plat = u.get("platform")
         ptfm = np.zeros(18)
         if plat is not None:
@@ -354,7 +366,7 @@ class ServoModule(Module):
         cs.measure_drivetrain(hub.orientation[0], hub.angular_velocity[0], nac.orientation[0],
                               nac.angular_velocity[0], nac.acceleration[0], nac.angular_acceleration[0], m)
         rotor_speed = m[cs.M_ROTSPD]
-        wg = p.gearbox_ratio * rotor_speed
+        wg = p.gearbox_ratio * _generator_side(u, p, rotor_speed)
         trq = hold[H_TQ]
         nb = p.n_blades
         i = 0

@@ -121,6 +121,7 @@ class ElasticWork:
                                                   ("blade_loads", "lb"), ("hub_loads", "lh"),
                                                   ("nacelle_loads", "ln")))
         self.load_meshes = {name: LoadMesh(np.zeros_like(F), F, M) for name, F, M in self.load_slots}
+        self.mesh["generator_speed"] = np.zeros(1)     # rad/s, HSS (calc_output)
         self.rec_scratch = np.zeros(18)     # elastic_record.record_channels scratch
 
 
@@ -156,6 +157,9 @@ class ElasticTurbine(StructuralModule):
         PortSpec("blades", "motion", 0, description="blade nodes (blade-major, tip last)"),
         PortSpec("hub", "motion", 1, description="rotor apex (hub orientation)"),
         PortSpec("nacelle", "motion", 1, description="tower top (nacelle orientation)"),
+        PortSpec("generator_speed", "array", shape=(1,), unit="rad/s",
+                 description="generator (HSS) speed: gearbox ratio x the generator-azimuth rate (ElastoDyn's "
+                             "HSS_Spd; the rotor speed adds the drivetrain twist rate)"),
     )
 
     # ---- init ---------------------------------------------------------------------------------
@@ -190,6 +194,7 @@ class ElasticTurbine(StructuralModule):
         if vdot is not None:
             w.vdot[:] = vdot
         es.motion(x.x, w.pitch if pitch is None else pitch, p.fb, p.ib, w.wb)
+        w.mesh["generator_speed"][0] = p.gear_ratio * x.x[self.n_dof + ek.I_GEAZ]
         return w.mesh
 
     def qdot(self, p, x, out=None):

@@ -95,7 +95,8 @@ def test_fused_meshes_equal_unfused_kernels(structure):
     vd = rng.normal(size=n)
     mesh = m.calc_output(0.0, u, p, st.x, w, vdot=vd)
     got = {k: [a.copy() for a in (mm.position, mm.orientation, mm.velocity, mm.angular_velocity,
-                                  mm.acceleration, mm.angular_acceleration)] for k, mm in mesh.items()}
+                                  mm.acceleration, mm.angular_acceleration)] for k, mm in mesh.items()
+           if k != "generator_speed"}                 # motion meshes (generator_speed is a signal)
     # the unfused sequence on private buffers
     x = st.x.x
     nf, npt = w.O.shape[0], p.layout["n_points"]
