@@ -14,7 +14,6 @@ import pytest
 from openfloat.core.paths import PROJECT_ROOT, reference_root
 
 REF = reference_root() / "openfast_outputs"
-MIT_FST = reference_root() / "mit_nrel_tlp" / "openfast_fst" / "mit_tlp_still.fst"
 
 pytestmark = [pytest.mark.reference, pytest.mark.slow]
 
@@ -23,16 +22,23 @@ CRITERION_CHANNELS = ("RotSpeed", "BldPitch1", "GenPwr", "RotThrust", "PtfmSurge
 
 
 @pytest.fixture(scope="module")
-def mit_rows():
+def mit_rows(mit_tlp_openfast_run):
+    """The rows of `openfloat validate openfast_mit_tlp` (checks.yaml channels, last 150 s) from the session's
+    run of the deck (tests/validation/conftest.py)."""
     import yaml
 
-    from openfloat.validate import openfast_rows
+    from openfloat.analysis.openfast_comparison import compare_records
 
-    if not (REF / "mit_tlp_still.out").is_file() or not MIT_FST.is_file():
-        pytest.skip("OpenFAST reference output or deck not found under ../shared/reference")
-    case = PROJECT_ROOT / "validation" / "openfast_mit_tlp"
-    spec = yaml.safe_load((case / "checks.yaml").read_text())
-    return {r["quantity"]: r for r in openfast_rows("openfast_mit_tlp", case, spec)}
+    ours, ref = mit_tlp_openfast_run
+    spec = yaml.safe_load((PROJECT_ROOT / "validation" / "openfast_mit_tlp" / "checks.yaml").read_text())
+    t_end = float(min(ref["Time"].iloc[-1], ours["Time"].iloc[-1]))
+    rows = {}
+    for c in compare_records(ref, ours, spec["channels"], (t_end - 150.0, t_end), deterministic=True):
+        rows[f"{c.channel} mean"] = {"reference": c.openfast_mean, "computed": c.ours_mean, "passed": c.mean_ok}
+        if c.std_error is not None:
+            rows[f"{c.channel} std"] = {"reference": c.openfast_std, "computed": c.ours_std,
+                                        "rel_error": c.std_error, "passed": c.std_ok}
+    return rows
 
 
 def test_mit_tlp_means_match_openfast(mit_rows):

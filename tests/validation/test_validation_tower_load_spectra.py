@@ -20,21 +20,12 @@ from openfloat.core.paths import reference_root
 pytestmark = [pytest.mark.reference, pytest.mark.slow]
 
 REF = reference_root() / "openfast_outputs"
-FST = reference_root() / "mit_nrel_tlp" / "openfast_fst" / "mit_tlp_still.fst"
 TOL = 0.10
 
 
 @pytest.fixture(scope="module")
-def records(tmp_path_factory):
-    if not (REF / "mit_tlp_still.out").is_file() or not FST.is_file():
-        pytest.skip("OpenFAST reference output or deck not found under ../shared/reference")
-    from openfloat.io.out_file import read_out_dataframe
-    from openfloat.simulation import run
-
-    out = tmp_path_factory.mktemp("mit_tlp_still")
-    result = run(str(FST), outdir=str(out))
-    ours = result.to_dataframe()
-    ref = read_out_dataframe(str(REF / "mit_tlp_still.out"))
+def records(mit_tlp_openfast_run):
+    ours, ref = mit_tlp_openfast_run          # tests/validation/conftest.py: one run per session
     window = tuple(json.loads((REF / "summary.json").read_text())["cases"]["mit_tlp_still"]["window_s"])
     return ours, ref, window
 
