@@ -74,17 +74,16 @@ def test_unsupported_switch_names_file_line_key_value(tmp_path, capsys):
     assert "Traceback" not in text
 
 
-def test_beamdyn_and_mhk_refused(tmp_path):
+@pytest.mark.parametrize("key,value,match", [("CompElast", "2", "BeamDyn"), ("MHK", "1", "MHK"),
+                                             ("MirrorRotor", "True", "MirrorRotor"), ("MSL2SWL", "1.5", "MSL2SWL")])
+def test_unsupported_settings_refused(tmp_path, key, value, match):
     from openfloat.io.openfast_deck.fst import import_fst
 
     fst = _copy_deck(tmp_path)
-    _set(fst, "CompElast", "2")
-    with pytest.raises(DeckError, match="BeamDyn"):
+    line = _set(fst, key, value)
+    with pytest.raises(DeckError, match=match) as err:
         import_fst(fst)
-    _set(fst, "CompElast", "1")
-    _set(fst, "MHK", "1")
-    with pytest.raises(DeckError, match="MHK"):
-        import_fst(fst)
+    assert err.value.line == line and err.value.key == key
 
 
 def test_missing_module_file(tmp_path, capsys):
@@ -104,19 +103,6 @@ def test_switch_that_is_not_a_number(tmp_path):
     with pytest.raises(DeckError) as err:
         import_fst(fst)
     assert err.value.line == line and err.value.key == "CompAero" and err.value.value == "two"
-
-
-def test_mirror_rotor_and_msl2swl_refused(tmp_path):
-    from openfloat.io.openfast_deck.fst import import_fst
-
-    fst = _copy_deck(tmp_path)
-    _set(fst, "MirrorRotor", "True")
-    with pytest.raises(DeckError, match="MirrorRotor"):
-        import_fst(fst)
-    _set(fst, "MirrorRotor", "False")
-    _set(fst, "MSL2SWL", "1.5")
-    with pytest.raises(DeckError, match="MSL2SWL"):
-        import_fst(fst)
 
 
 def test_olaf_wake_refused_with_the_aerodyn_line(tmp_path):
