@@ -242,17 +242,15 @@ def _read_module_files(ctx: FstContext, switches: dict) -> dict:
 
 
 def _map_outputs(ctx: FstContext, files: dict, deck: dict) -> None:
-    try:
-        outlist = importlib.import_module("openfloat.io.openfast_deck.outlist")
-    except ImportError:
-        return
+    from openfloat.io.openfast_deck import outlist
+
     lists = []
     for label in ("ElastoDyn", "AeroDyn", "InflowWind", "ServoDyn", "SeaState", "HydroDyn"):
         mf = files.get(label)
         if isinstance(mf, ModuleFile):
             lists.append((label, outlist.read_outlist(mf)))
     moor = files.get("Mooring")
-    if moor is not None and hasattr(outlist, "read_mooring_outlist"):
+    if moor is not None:
         lists.append(("Mooring", outlist.read_mooring_outlist(moor)))
     outlist.map_outputs(ctx, lists, deck)
 
