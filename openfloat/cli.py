@@ -7,10 +7,16 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from pathlib import Path
 
 from openfloat.core.errors import DeckError, OpenfloatError, SimulationDiverged
+
+# A DISCON library's Fortran output (ROSCO's banner and status lines) unbuffered, so that it comes in order with
+# ours; buffered, libgfortran writes it at exit at its own file offset, over the end of a redirected log. Read
+# when libgfortran is first loaded (scipy or the DLL), so set before either.
+os.environ.setdefault("GFORTRAN_UNBUFFERED_ALL", "y")
 
 
 def _progress_bar():

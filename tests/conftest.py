@@ -4,6 +4,9 @@ import os
 
 for _var in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS", "NUMBA_NUM_THREADS"):
     os.environ.setdefault(_var, "1")
+# Fortran output of a DISCON library (ROSCO's banner and status lines) unbuffered: buffered, libgfortran writes it
+# at process exit at its own file offset, over the end of pytest's report when stdout is a file
+os.environ.setdefault("GFORTRAN_UNBUFFERED_ALL", "y")
 
 import pathlib  # noqa: E402
 
