@@ -79,10 +79,9 @@ def cmd_run(args) -> int:
 
 def cmd_convert(args) -> int:
     from openfloat.io.openfast_deck.convert import convert
-    from openfloat.io.openfast_deck.fst import import_fst, load_openfast_deck
+    from openfloat.io.openfast_deck.fst import load_openfast_deck
 
-    load_openfast_deck(args.deck, options={"second_order": args.second_order})   # validate before writing
-    imp = import_fst(args.deck, options={"second_order": args.second_order})
+    imp = load_openfast_deck(args.deck, options={"second_order": args.second_order}).imported   # validated
     deck_file = convert(imp, args.outdir)
     print(f"wrote {deck_file} and {Path(args.outdir) / 'not_carried_over.txt'} "
           f"({len(imp.record.dropped)} inputs not carried over, {len(imp.record.substitutions)} substitutions)")
