@@ -42,6 +42,7 @@ import numpy as np
 
 from openfloat.core.errors import DeckError
 from openfloat.modules.hydro.excitation import _as_components, _heading_weights
+from openfloat.modules.hydro.wave_series import _weights
 
 __all__ = ["SecondOrderLoads", "frequency_weights", "qtf_on_components", "newman_qtf", "second_order_direct",
            "second_order_interp", "second_order_add"]
@@ -160,24 +161,11 @@ def second_order_interp(t, dt, wrap, ser, out):
 @numba.njit(cache=True)
 def second_order_add(t, dt, wrap, ser, scale, out):
     """out (n,) += scale * ser (n_s, n) linearly interpolated at t (periodic when wrap, else held at the
-    ends): the per-evaluation cost of the precomputed loads, one call."""
-    ns = ser.shape[0]
-    u = t / dt
-    if not wrap:
-        if u < 0.0:
-            u = 0.0
-        elif u > ns - 1:
-            u = ns - 1.0
-    i = int(math.floor(u))
-    f = u - i
-    if wrap:
-        i0 = i % ns
-        i1 = (i + 1) % ns
-    else:
-        i0 = min(i, ns - 1)
-        i1 = min(i + 1, ns - 1)
+    ends; the sample weights of the precomputed wave series, wave_series._weights): the per-evaluation cost
+    of the precomputed loads, one call."""
+    _, i1, i2, _, _, w1, w2, _ = _weights(t, dt, ser.shape[0], wrap, 1)
     for c in range(out.shape[0]):
-        out[c] += scale * ((1.0 - f) * ser[i0, c] + f * ser[i1, c])
+        out[c] += scale * (w1 * ser[i1, c] + w2 * ser[i2, c])
     return out
 
 
