@@ -1,7 +1,8 @@
 """Shared state of one OpenFAST import: the .fst's environment, path resolution, value sources.
 
 Paths in OpenFAST files are relative to the file that names them (not to the .fst), may be quoted,
-and in decks written on Windows use backslashes; :func:`resolve_path` handles all three.
+and in decks written on Windows use backslashes; :func:`openfloat.io.openfast_keyfile.openfast_path`
+handles all three (and names whose case differs from the file's).
 """
 
 from __future__ import annotations
@@ -11,7 +12,7 @@ from pathlib import Path
 from typing import Any
 
 from openfloat.core.errors import DataFileError
-from openfloat.io.openfast_keyfile import KeyFile, openfast_path
+from openfloat.io.openfast_keyfile import KeyFile, _canon, openfast_path
 
 from .record import ImportRecord, Source, UnsupportedInput
 
@@ -21,11 +22,6 @@ UNUSED_NAMES = {"", "unused", "none", "null"}
 def is_unused(name: Any) -> bool:
     """True for the file names OpenFAST treats as 'no file' ("unused", "none", "")."""
     return name is None or str(name).strip().strip('"').strip("'").lower() in UNUSED_NAMES
-
-
-def resolve_path(name: str, relative_to: Path) -> Path:
-    """``name`` as written in a file located in folder ``relative_to`` (quotes, '\\' separators)."""
-    return openfast_path(name, relative_to)
 
 
 @dataclass
@@ -61,17 +57,27 @@ class ModuleFile:
 
     def raw(self, key: str) -> Any:
         """The first token before ``key`` as read (number, bool or string), None if absent."""
-        item = self.keys.values.get(key.replace("(", "").replace(")", "").lower())
+        item = self.keys.values.get(_canon(key))
         if item is None or not item[0]:
             return None
         return item[0][0]
+
+    def number(self, key: str, default=None):
+        """Numeric value of ``key`` as a float; ``default`` when the key is absent or "DEFAULT"; anything
+        else that is not a number is a DataFileError naming file, key, line and value."""
+        if not self.has(key):
+            return default
+        v = self.raw(key)
+        if isinstance(v, str) and v.lower() == "default":
+            return default
+        return self.keys.get(key, float)
 
     def path_of(self, key: str) -> Path | None:
         """The file named by ``key``, resolved relative to this file; None for 'unused'/'none'."""
         name = self.raw(key)
         if is_unused(name):
             return None
-        return resolve_path(str(name), self.dir)
+        return openfast_path(str(name), self.dir)
 
     def unsupported(self, key: str, value: Any, supported: str, message: str = "not supported") -> UnsupportedInput:
         return UnsupportedInput(self.src(key), value, supported, message)

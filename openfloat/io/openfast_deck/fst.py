@@ -195,24 +195,18 @@ def _map_environment(ctx: FstContext, deck: dict) -> None:
     """v5 .fst carries the environment; v3.x files have some of it in the module files (then those win)."""
     fst, rec = ctx.fst, ctx.record
 
-    def num(key):
-        if not fst.has(key):
-            return None
-        v = fst.raw(key)
-        return float(v) if isinstance(v, (int, float)) and not isinstance(v, bool) else None
-
-    g = num("Gravity")
+    g = fst.number("Gravity")
     if g is not None:
         ctx.gravity = g
         rec.put(deck, "environment.gravity", g, fst.src("Gravity"))
     for key, attr, dpath in (("AirDens", "air_density", "environment.air_density"),
                              ("WtrDens", "water_density", "environment.water_density"),
                              ("WtrDpth", "water_depth", "environment.water_depth")):
-        v = num(key)
+        v = fst.number(key)
         if v is not None and v > 0:         # v3 decks write 0 here and give the value in the module file
             setattr(ctx, attr, v)
             rec.put(deck, dpath, v, fst.src(key))
-    msl = num("MSL2SWL")
+    msl = fst.number("MSL2SWL")
     if msl:
         raise fst.unsupported("MSL2SWL", msl, "0 (still-water level at mean sea level)")
 

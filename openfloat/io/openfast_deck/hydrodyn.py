@@ -29,7 +29,7 @@ from .context import FstContext, ModuleFile
 from .hydrodyn_members import hydrodyn_members
 from .hydrodyn_tables import key_matrix, titled_row
 from .record import Source
-from .seastate import _num, map_seastate, use_file_environment
+from .seastate import map_seastate, use_file_environment
 
 H = "hydro"
 _DRIFT_EXT = {7: ".7", 8: ".8", 9: ".9", 10: ".10d", 11: ".11d", 12: ".12d"}
@@ -89,10 +89,10 @@ def _map_potential_flow(ctx, hd, deck, put):
     put("added_mass", "wamit_infinite", "PotFile")
     if hd.has("PtfmVol0"):
         put("displaced_volume", hd.get("PtfmVol0", float), "PtfmVol0")
-    cob = [_num(hd, "PtfmCOBxt", 0.0), _num(hd, "PtfmCOByt", 0.0)]
+    cob = [hd.number("PtfmCOBxt", 0.0), hd.number("PtfmCOByt", 0.0)]
     put("cob_xy", [float(c) for c in cob], "PtfmCOBxt")
     for key in ("PtfmRefxt", "PtfmRefyt", "PtfmRefzt", "PtfmRefztRot", "PtfmRefY"):
-        v = _num(hd, key, 0.0)
+        v = hd.number(key, 0.0)
         if v:
             raise hd.unsupported(key, v, "0 (the WAMIT data are about the platform reference point)")
     if hd.has("NAddDOF") and hd.get("NAddDOF", int) != 0:
@@ -122,7 +122,7 @@ def _map_potential_flow(ctx, hd, deck, put):
     put("radiation.method", ("none", "convolution", "state_space")[rdt], "RdtnMod")
     if rdt:
         put("radiation.t_cut", hd.get("RdtnTMax", float), "RdtnTMax")
-        dt_r = _num(hd, "RdtnDT")
+        dt_r = hd.number("RdtnDT")
         if dt_r is not None and ctx.dt and abs(dt_r - ctx.dt) > 1e-9 * ctx.dt:
             rec.drop(hd.src("RdtnDT"), dt_r,
                      f"the radiation kernel is sampled at the simulation step DT = {ctx.dt:g} s")
@@ -212,7 +212,7 @@ def _cutoffs(ctx, hd, put, suffix, name):
         p = ctx.fst.path_of("SeaStFile")
         if p is not None and p.is_file():
             sea = ModuleFile.read(p, "SeaState", ctx.fst.src("SeaStFile"))
-    lo, hi = _num(sea, f"WvLowCOff{suffix}"), _num(sea, f"WvHiCOff{suffix}")
+    lo, hi = sea.number(f"WvLowCOff{suffix}"), sea.number(f"WvHiCOff{suffix}")
     if lo is not None:
         put(f"second_order.{name}_omega_min", float(lo), f"WvLowCOff{suffix}", sea.src(f"WvLowCOff{suffix}"))
     if hi is not None:

@@ -32,16 +32,6 @@ SS = "environment.sea_state"
 _STRETCH = {0: "none", 1: "vertical", 2: "extrapolation", 3: "wheeler"}
 
 
-def _num(mf: ModuleFile, key: str, default=None):
-    """Numeric value of ``key``; ``default`` for DEFAULT or a missing key."""
-    if not mf.has(key):
-        return default
-    v = mf.raw(key)
-    if isinstance(v, str) and v.lower() == "default":
-        return default
-    return mf.get(key, float)
-
-
 def _list(mf: ModuleFile, key: str, n: int) -> list[float]:
     vals = mf.get(key, list) if mf.has(key) else []
     nums = []
@@ -61,11 +51,11 @@ def use_file_environment(ctx: FstContext, mf: ModuleFile, deck: dict) -> None:
     for key, attr, deck_key in (("WtrDens", "water_density", "water_density"),
                                 ("WtrDpth", "water_depth", "water_depth"),
                                 ("MSL2SWL", "msl2swl", None)):
-        v = _num(mf, key)
+        v = mf.number(key)
         if v is None:
             continue
         src = mf.src(key)
-        fst_v = _num(ctx.fst, key) if ctx.fst is not None and ctx.fst.has(key) else None
+        fst_v = ctx.fst.number(key) if ctx.fst is not None and ctx.fst.has(key) else None
         if fst_v is not None and (deck_key is None or fst_v > 0):  # v3 .fst files write 0 for "in the module file"
             check_depth_consistency(key, v, fst_v, src)
             continue
@@ -106,7 +96,7 @@ def map_seastate(ctx: FstContext, ss: ModuleFile, deck: dict) -> None:
     if wave_mod not in (0, 1, 2, 3):
         raise unsupported("WaveMod", "0 (still water), 1 (regular), 1P# (regular, phase #), 2 (JONSWAP/PM) or "
                           "3 (white noise)")
-    wave_dir = _num(ss, "WaveDir", 0.0)
+    wave_dir = ss.number("WaveDir", 0.0)
     if wave_mod == 0:
         put("waves", "still", "WaveMod")
     else:
@@ -123,8 +113,8 @@ def map_seastate(ctx: FstContext, ss: ModuleFile, deck: dict) -> None:
 
 def _map_waves(ctx, ss, put, unsupported, wave_mod, phase_deg, wave_dir):
     rec = ctx.record
-    hs = _num(ss, "WaveHs")
-    tp = _num(ss, "WaveTp")
+    hs = ss.number("WaveHs")
+    tp = ss.number("WaveTp")
     put("heading_deg", float(wave_dir), "WaveDir")
     if wave_mod == 1:
         if hs is None or tp is None or not (hs > 0 and tp > 0):
@@ -144,12 +134,12 @@ def _map_waves(ctx, ss, put, unsupported, wave_mod, phase_deg, wave_dir):
     put("waves", "irregular", "WaveMod")
     if hs is None or not hs > 0:
         raise unsupported("WaveHs", "WaveHs > 0", "an irregular sea needs its significant height")
-    t_max = _num(ss, "WaveTMax")
-    wave_dt = _num(ss, "WaveDT")
+    t_max = ss.number("WaveTMax")
+    wave_dt = ss.number("WaveDT")
     if t_max is not None and t_max > 0:
         put("duration", float(t_max), "WaveTMax")
-    hi = _num(ss, "WvHiCOff")
-    lo = _num(ss, "WvLowCOff", 0.0) or 0.0
+    hi = ss.number("WvHiCOff")
+    lo = ss.number("WvLowCOff", 0.0) or 0.0
     nyquist = math.pi / wave_dt if wave_dt and wave_dt > 0 else None
     if hi is None or (nyquist is not None and nyquist < hi):
         if nyquist is None:
@@ -195,7 +185,7 @@ def _map_waves(ctx, ss, put, unsupported, wave_mod, phase_deg, wave_dir):
     if dmod == 1:
         ndir = ss.get("WaveNDir", int, 1)
         if ndir > 1:
-            rng = _num(ss, "WaveDirRange", 180.0)
+            rng = ss.number("WaveDirRange", 180.0)
             if abs(rng - 180.0) > 1e-9:
                 raise unsupported("WaveDirRange", "180 (the full cos^(2s) lobe, WaveDir +/- 90 deg)",
                                   "a truncated spreading range is not supported")
@@ -227,15 +217,15 @@ def _map_current(ctx, ss, put, unsupported, wave_dir, wave_mod):
         return
     if cmod != 1:
         raise unsupported("CurrMod", "0 (none) or 1 (standard profiles)")
-    ssdir = _num(ss, "CurrSSDir", wave_dir)
+    ssdir = ss.number("CurrSSDir", wave_dir)
     cur = {
-        "subsurface_speed": (_num(ss, "CurrSSV0", 0.0), "CurrSSV0"),
+        "subsurface_speed": (ss.number("CurrSSV0", 0.0), "CurrSSV0"),
         "subsurface_direction_deg": (ssdir, "CurrSSDir"),
-        "near_surface_ref_depth": (_num(ss, "CurrNSRef", 20.0), "CurrNSRef"),
-        "near_surface_speed": (_num(ss, "CurrNSV0", 0.0), "CurrNSV0"),
-        "near_surface_direction_deg": (_num(ss, "CurrNSDir", 0.0), "CurrNSDir"),
-        "uniform_speed": (_num(ss, "CurrDIV", 0.0), "CurrDIV"),
-        "uniform_direction_deg": (_num(ss, "CurrDIDir", 0.0), "CurrDIDir"),
+        "near_surface_ref_depth": (ss.number("CurrNSRef", 20.0), "CurrNSRef"),
+        "near_surface_speed": (ss.number("CurrNSV0", 0.0), "CurrNSV0"),
+        "near_surface_direction_deg": (ss.number("CurrNSDir", 0.0), "CurrNSDir"),
+        "uniform_speed": (ss.number("CurrDIV", 0.0), "CurrDIV"),
+        "uniform_direction_deg": (ss.number("CurrDIDir", 0.0), "CurrDIDir"),
     }
     for k, (v, okey) in cur.items():
         put(f"current.{k}", float(v), okey)
@@ -265,7 +255,7 @@ def _drop_rest(ctx, ss, unsupported, wave_mod):
              "nodes themselves, no grid", significant=False)
     if wave_mod and ss.has("ConstWaveMod") and ss.get("ConstWaveMod", int, 0) != 0:
         raise unsupported("ConstWaveMod", "0 (no constrained wave)")
-    if wave_mod and ss.has("MCFD") and (_num(ss, "MCFD", 0.0) or 0.0) > 0:
+    if wave_mod and ss.has("MCFD") and (ss.number("MCFD", 0.0) or 0.0) > 0:
         raise unsupported("MCFD", "0 (no MacCamy-Fuchs diffraction correction)")
     for key in ("WvDiffQTF", "WvSumQTF"):
         if wave_mod and ss.has(key) and ss.raw(key) is True:

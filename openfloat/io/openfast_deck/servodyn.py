@@ -62,18 +62,6 @@ _ROSCO_BANNER = re.compile(r"controller parameter input file for the", re.I)
 _ROSCO_KEYS = ("F_LPFType", "VS_ControlMode", "PC_ControlMode")
 
 
-def _num(mf: ModuleFile, key: str) -> float | None:
-    """Numeric value of ``key``; None when absent or "default"."""
-    if not mf.has(key):
-        return None
-    v = mf.raw(key)
-    if isinstance(v, bool) or not isinstance(v, (int, float)):
-        if isinstance(v, str) and v.lower() == "default":
-            return None
-        return mf.get(key)          # raises the DataFileError naming file, key, line, value
-    return float(v)
-
-
 def _percent(v: float) -> float:
     """% -> fraction, without binary noise in the written YAML (94.4 -> 0.944)."""
     return float(f"{v / 100.0:.12g}")
@@ -223,11 +211,11 @@ def _refuse_unsupported_features(ctx: FstContext, sd: ModuleFile) -> None:
     for key in ("CompNTMD", "CompTTMD"):   # ServoDyn <= v1.04
         if sd.has(key) and sd.raw(key) is True:
             raise sd.unsupported(key, True, "False (no tuned mass damper)")
-    if _in_run(ctx, _num(sd, "TYawManS")):
+    if _in_run(ctx, sd.number("TYawManS")):
         raise sd.unsupported("TYawManS", sd.raw("TYawManS"), f"a time after TMax = {ctx.t_max:g} s (no yaw "
                              "manoeuvre: openfloat has no yaw control)", message="yaw manoeuvres are not supported")
     if _switch(sd, "PCMode") != 0:
-        t_on = _num(sd, "TPCOn")
+        t_on = sd.number("TPCOn")
         if t_on is not None and t_on > 0:
             raise sd.unsupported("TPCOn", t_on, "0 (active pitch control from the start)",
                                  message="delayed start of the pitch controller is not supported")
@@ -251,7 +239,7 @@ def _map_simple(ctx: FstContext, sd: ModuleFile, deck: dict, vs: int) -> None:
             rec.put(deck, f"servo.simple.{dk}", sd.get(key), sd.src(key))
     # PCMode 0: ServoDyn's pitch command (held, or a manoeuvre's ramp) is ElastoDyn's pitch: no actuator
     rec.put(deck, "servo.pitch_actuator.order", 0, sd.src("PCMode"))
-    dt = _num(sd, "DT")
+    dt = sd.number("DT")
     if dt is not None:
         rec.drop(sd.src("DT"), dt, "ServoDyn evaluates the simple torque law at every glue step; openfloat "
                  "samples it at the simulation dt", significant=False)
@@ -290,7 +278,7 @@ def _map_dll(ctx: FstContext, sd: ModuleFile, deck: dict) -> None:
                              message="the controller library does not exist or does not load")
     if sd.has("DLL_ProcName"):
         rec.put(deck, "servo.discon.proc_name", str(sd.raw("DLL_ProcName")), sd.src("DLL_ProcName"))
-    dll_dt, dt = _num(sd, "DLL_DT"), _num(sd, "DT")
+    dll_dt, dt = sd.number("DLL_DT"), sd.number("DT")
     if dll_dt is not None:
         rec.put(deck, "servo.discon.dt", dll_dt, sd.src("DLL_DT"))
     elif dt is not None:
@@ -304,7 +292,7 @@ def _map_dll(ctx: FstContext, sd: ModuleFile, deck: dict) -> None:
         rec.put(deck, "servo.discon.extended_interface", _flag(sd, "EXavrSWAP", True), sd.src("EXavrSWAP"))
     if sd.has("Ptch_Cntrl"):
         rec.put(deck, "servo.discon.individual_pitch", _switch(sd, "Ptch_Cntrl") == 1, sd.src("Ptch_Cntrl"))
-    fc = _num(sd, "BPCutoff")
+    fc = sd.number("BPCutoff")
     if fc is not None and fc > 0:
         rec.put(deck, "servo.pitch_actuator.order", 1, sd.src("BPCutoff"))
         rec.put(deck, "servo.pitch_actuator.time_constant", 1.0 / (2.0 * math.pi * fc), sd.src("BPCutoff"))
@@ -313,11 +301,11 @@ def _map_dll(ctx: FstContext, sd: ModuleFile, deck: dict) -> None:
         if found is not None and isinstance(found[0], float) and found[0] > 0:
             rec.put(deck, "servo.pitch_actuator.max_rate", math.degrees(found[0]),
                     Source(infile, found[1], "PC_MaxRat"))
-    if sd.has("NacYaw_North") and _num(sd, "NacYaw_North"):
+    if sd.has("NacYaw_North") and sd.number("NacYaw_North"):
         rec.drop(sd.src("NacYaw_North"), sd.raw("NacYaw_North"),
                  "record 37 is the nacelle yaw from the inertial x axis (no north offset)")
     for key in _DLL_RECORDS + ("DLL_NumTrq",):
-        v = _num(sd, key) if sd.has(key) else None
+        v = sd.number(key) if sd.has(key) else None
         if v:
             rec.drop(sd.src(key), v, "Bladed record not sent to the DLL (ROSCO reads its DISCON.IN instead)",
                      significant=not rosco)
@@ -326,17 +314,17 @@ def _map_dll(ctx: FstContext, sd: ModuleFile, deck: dict) -> None:
 def _map_generator_switching(ctx: FstContext, sd: ModuleFile, deck: dict) -> None:
     rec = ctx.record
     if _flag(sd, "GenTiStr", True):
-        t_on = _num(sd, "TimGenOn")
+        t_on = sd.number("TimGenOn")
         if t_on is not None and t_on > 0:
             raise sd.unsupported("TimGenOn", t_on, "0 (generator on line from the start)",
                                  message="a timed generator start is not supported")
     else:
-        spd = _num(sd, "SpdGenOn")
+        spd = sd.number("SpdGenOn")
         if spd is not None and spd > 0:
             raise sd.unsupported("SpdGenOn", spd, "0, or GenTiStr = True with TimGenOn = 0 (generator on "
                                  "line from the start)", message="a speed-triggered generator start is not supported")
     if _flag(sd, "GenTiStp", True):
-        t_off = _num(sd, "TimGenOf")
+        t_off = sd.number("TimGenOf")
         if _in_run(ctx, t_off):
             rec.put(deck, "servo.modes.grid_loss_time", t_off, sd.src("TimGenOf"))
             rec.put(deck, "servo.modes.grid_loss_reaction", "none", sd.src("TimGenOf"))
@@ -357,10 +345,10 @@ def _map_brake(ctx: FstContext, sd: ModuleFile, deck: dict, *, dll: bool) -> Non
     if mode == 0 or (mode == 5 and dll):
         return                      # none, or the DLL's brake record (honoured by the discon model)
     if mode == 1:
-        t_dp = _num(sd, "THSSBrDp")
+        t_dp = sd.number("THSSBrDp")
         if not _in_run(ctx, t_dp):
             return
-        t_man = _num(sd, "TPitManS(1)")
+        t_man = sd.number("TPitManS(1)")
         if _in_run(ctx, t_man) and t_man <= t_dp:
             rec.put(deck, "servo.modes.normal_brake_delay", t_dp - t_man, sd.src("THSSBrDp"))
             return
@@ -376,10 +364,10 @@ def _map_pitch_manoeuvre(ctx: FstContext, sd: ModuleFile, deck: dict) -> None:
     blades = [k for k in (1, 2, 3) if sd.has(f"TPitManS({k})")]
     nb = deck.get("servo", {}).get("n_blades", len(blades) or 3)
     blades = [k for k in blades if k <= nb]
-    active = [k for k in blades if _in_run(ctx, _num(sd, f"TPitManS({k})"))]
+    active = [k for k in blades if _in_run(ctx, sd.number(f"TPitManS({k})"))]
     if not active:
         return
-    vals = {k: (_num(sd, f"TPitManS({k})"), abs(_num(sd, f"PitManRat({k})") or 0.0), _num(sd, f"BlPitchF({k})"))
+    vals = {k: (sd.number(f"TPitManS({k})"), abs(sd.number(f"PitManRat({k})") or 0.0), sd.number(f"BlPitchF({k})"))
             for k in blades}
     ref = vals[active[0]]
     for k in blades:

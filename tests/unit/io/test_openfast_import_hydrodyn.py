@@ -10,7 +10,8 @@ import pytest
 
 from openfloat.core.errors import DataFileError, DeckError
 from openfloat.core.schema import Where, validate
-from openfloat.io.openfast_deck.context import FstContext, ModuleFile, resolve_path
+from openfloat.io.openfast_deck.context import FstContext, ModuleFile
+from openfloat.io.openfast_keyfile import openfast_path
 from openfloat.io.openfast_deck.hydrodyn import map_hydrodyn
 from openfloat.io.openfast_deck.record import UnsupportedInput
 from openfloat.io.openfast_deck.seastate import map_seastate
@@ -49,8 +50,8 @@ def _import(fst: Path, options=None):
     f = ModuleFile.read(fst, "OpenFAST")
     ctx = FstContext(f, dt=f.get("DT"), t_max=f.get("TMax"), water_depth=f.get("WtrDpth"),
                      water_density=f.get("WtrDens"), options=options or {})
-    hd = ModuleFile.read(resolve_path(f.raw("HydroFile"), f.dir), "HydroDyn", f.src("HydroFile"))
-    ss = ModuleFile.read(resolve_path(f.raw("SeaStFile"), f.dir), "SeaState", f.src("SeaStFile"))
+    hd = ModuleFile.read(openfast_path(f.raw("HydroFile"), f.dir), "HydroDyn", f.src("HydroFile"))
+    ss = ModuleFile.read(openfast_path(f.raw("SeaStFile"), f.dir), "SeaState", f.src("SeaStFile"))
     deck: dict = {}
     map_seastate(ctx, ss, deck)
     map_hydrodyn(ctx, hd, deck)
