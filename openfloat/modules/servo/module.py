@@ -70,6 +70,7 @@ from openfloat.modules.servo.operating_modes import (
     S_BLADES,
 )
 from openfloat.modules.servo.pitch_actuator import pitch_actuator_step
+from openfloat.modules.servo.simple_torque import simple_torque
 
 __all__ = ["ServoModule", "ServoParams", "ServoStates"]
 
@@ -277,8 +278,6 @@ class ServoModule(Module):
             hold[H_TQ_DEM] = w.ctrl_out[0]
         else:
             if p.simple is not None:    # ServoDyn simple torque law, pitch held at the initial pitch
-                from openfloat.modules.servo.simple_torque import simple_torque
-
                 trq_dem, brake_req = simple_torque(p.gearbox_ratio * gen_rotor, p.simple), False
                 w.ext_pitch[:] = p.config.initial_pitch
             else:
