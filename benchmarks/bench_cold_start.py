@@ -12,6 +12,7 @@ second must compile nothing. Phases (wall clock, perf_counter):
 * deck: load and validate the deck;
 * init: ``Simulation(deck)`` (module init), of which ``hydro solve`` is the Capytaine hull solve
   (``cached_hull_coefficients`` on a cache miss);
+* compile rest: the run's share of the kernel list after its init (``Helper.compile_rest``);
 * sanity: the deck sanity checks at t = 0 (one input-output solve, as ``openfloat run`` does);
 * first step: from ``Simulation.run`` to the end of the first time step.
 Numba compile time (outermost compile events, openfloat.core.numba_compiles) is listed per module;
@@ -81,6 +82,10 @@ def child(deck_path: str, out: str) -> None:
     sim = Simulation(deck, t_max=deck.data["simulation"]["dt"] * 2)
     phases["init"] = time.perf_counter() - t
     phases["hydro solve"] = solve["s"]
+    if helper is not None and hasattr(helper, "compile_rest"):   # as `openfloat run` does (on_init)
+        t = time.perf_counter()
+        helper.compile_rest(sim)
+        phases["compile rest"] = time.perf_counter() - t
     t = time.perf_counter()
     deck_warnings(sim)
     phases["sanity"] = time.perf_counter() - t

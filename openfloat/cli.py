@@ -77,7 +77,8 @@ def cmd_run(args) -> int:
 
     try:
         result = run(deck, outdir=args.outdir, t_max=args.tmax, progress=update,
-                     checkpoint_every=args.checkpoint_every, restart=args.restart)
+                     checkpoint_every=args.checkpoint_every, restart=args.restart,
+                     on_init=helper.compile_rest if helper else None)
     finally:
         if task:
             progress.stop()

@@ -38,12 +38,14 @@ def write_summary(summary: dict, path: str | Path) -> None:
 
 def run(deck: str | Path | Deck, *, outdir: str | Path | None = None, t_max: float | None = None,
         overrides: dict | None = None, progress=None, checkpoint_every: float | None = None,
-        restart: str | Path | None = None, skip_checks: tuple = ()) -> RunResult:
+        restart: str | Path | None = None, skip_checks: tuple = (), on_init=None) -> RunResult:
     """Run a deck; with ``outdir`` write <stem>.out and summary.json there.
 
     ``checkpoint_every`` [s] writes OUTDIR/<stem>.chkp periodically; ``restart`` continues from one.
     Before the run, the deck sanity checks at t = 0 (openfloat.analysis.deck_sanity; ``skip_checks``
     names checks not to run) print ``warning: ...`` lines on stderr and go to summary["sanity_warnings"].
+    ``on_init(sim)`` is called once the modules are set up, before the checks (``openfloat run`` lets the
+    first-run compile helper's partner work start there: glue/kernel_warmup.py).
     """
     from openfloat.core.numba_compiles import CompileTracker
 
@@ -52,6 +54,8 @@ def run(deck: str | Path | Deck, *, outdir: str | Path | None = None, t_max: flo
     compiles = CompileTracker().start()    # numba cache misses of this run: module init to the last step
     try:
         sim = Simulation(deck, t_max=t_max)
+        if on_init is not None:
+            on_init(sim)
         sanity = []
         if restart is None:
             import sys

@@ -8,18 +8,29 @@ waits (and the Capytaine hull solve of a hull deck runs on the same core before 
 
 ``kernel_signatures.json`` lists, per module set of a deck (:func:`deck_key`: the sorted
 ``section=model`` pairs), the top-level kernels (module, qualified name, argument types) in the order
-a run of a bundled deck first called them. When a run starts with those kernels missing from the
-disk cache, :func:`start_helper` starts one background process (``python -m
-openfloat.glue.kernel_warmup``) that compiles the list *from its end*, while the run itself goes
-forward: every kernel the helper has saved, the run loads from the cache instead of compiling it,
-and the two meet in the middle. Where they meet, neither compiles a kernel twice: each process writes
-the kernel it is compiling to a status file; the helper skips the kernel the run is compiling, and a
-run that misses a kernel the helper is compiling waits for it and loads it from the cache
-(:class:`_WaitForHelper`, a wrapper of the dispatcher's cache). Nothing depends on the list being
-complete or current: a kernel
-that is missing from it is compiled by the run as before, an entry that no longer resolves (renamed
-kernel, changed signature) is skipped or compiles a signature nobody uses. Decks whose module set
-is not in the list get no helper.
+a run of a bundled deck first called them, each marked with the phase of that first call (``init``:
+while the modules were set up; ``run``: the sanity checks and the time loop). When a run starts with
+those kernels missing from the disk cache, :func:`start_helper` starts one background process
+(``python -m openfloat.glue.kernel_warmup``) while the run itself goes forward. Every kernel the
+helper has saved, the run loads from the cache instead of compiling it. The two share the list so
+that neither waits:
+
+* the run compiles its ``init`` kernels itself, at the module set-up, as before (the run needs them
+  at once; a helper that started them first would leave the run's core idle while it waits);
+* the helper compiles the ``run`` kernels in the order the run will need them (then the ``init``
+  ones the run has not reached), meanwhile the run is busy with its init kernels and, for a hull
+  deck, its Capytaine solve;
+* once its modules are set up, the run compiles the missing kernels *from the end of the list*
+  (:meth:`Helper.compile_rest`, called by ``openfloat run`` through ``simulation.run(on_init=...)``),
+  so the two meet in the middle.
+
+Neither compiles a kernel twice: each process writes the kernel it is compiling to a status file;
+each skips the kernel the other is compiling, and a run that misses a kernel the helper is compiling
+waits for it and loads it from the cache (:class:`_WaitForHelper`, a wrapper of the dispatcher's
+cache). A list without phases (recorded before them) is compiled by the helper from its end.
+Nothing depends on the list being complete or current: a kernel that is missing from it is compiled
+by the run as before, an entry that no longer resolves (renamed kernel, changed signature) is
+skipped or compiles a signature nobody uses. Decks whose module set is not in the list get no helper.
 
 Regenerate the list after changing kernels or their argument types (each deck runs to its first
 second in a fresh numba cache, ~5 min for the flagship)::
@@ -165,10 +176,20 @@ class _WaitForHelper:
 
 
 class Helper:
-    """A running helper process: ``proc`` (Popen), ``status`` (folder of the status files)."""
+    """A running helper process: ``proc`` (Popen), ``status`` (folder of the status files), ``entries``
+    (the deck's kernel list)."""
 
-    def __init__(self, proc, status: Path, wrapped: list, own: _Status):
+    def __init__(self, proc, status: Path, wrapped: list, own: _Status, entries: list[dict] = ()):
         self.proc, self.status, self._wrapped, self._own = proc, status, wrapped, own
+        self.entries = list(entries)
+
+    def compile_rest(self, sim=None) -> int:
+        """The run's share (after its module init): compile the list's kernels from its end, skipping the
+        one the helper is compiling; kernels the helper has saved are loaded. Returns the count compiled.
+        Does nothing for a list without phases (the helper then works from the end itself)."""
+        if not _has_phases(self.entries) or self.proc.poll() is not None:
+            return 0
+        return compile_kernels(self.entries, reverse=True, skip_status=self.status / "helper")
 
 
 def start_helper(deck, *, min_cores: int = 2) -> Helper | None:
@@ -192,7 +213,7 @@ def start_helper(deck, *, min_cores: int = 2) -> Helper | None:
     proc = subprocess.Popen([sys.executable, "-m", "openfloat.glue.kernel_warmup", "--compile", key, str(status)],
                             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             env=dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p)))
-    helper = Helper(proc, status, [], own)
+    helper = Helper(proc, status, [], own, kernel_list(key))
     for e in todo:
         disp, _sig = _resolve(e)
         if not isinstance(disp._cache, _WaitForHelper):
@@ -222,21 +243,36 @@ def stop_helper(helper: Helper | None) -> None:
     shutil.rmtree(helper.status, ignore_errors=True)
 
 
-def compile_kernels(entries: list[dict], *, reverse: bool = False, status: Path | None = None) -> int:
+def _has_phases(entries: list[dict]) -> bool:
+    return bool(entries) and all("phase" in e for e in entries)
+
+
+def helper_order(entries: list[dict]) -> list[dict]:
+    """The helper's compile order: the ``run``-phase kernels in first-call order, then the ``init`` ones;
+    a list without phases from its end (meeting a run that compiles from the start)."""
+    if not _has_phases(entries):
+        return entries[::-1]
+    return [e for e in entries if e["phase"] != "init"] + [e for e in entries if e["phase"] == "init"]
+
+
+def compile_kernels(entries: list[dict], *, reverse: bool = False, status: Path | None = None,
+                    skip_status: Path | None = None) -> int:
     """Compile (or load) the entries' signatures in this process; returns how many were compiled.
 
-    With ``status`` (the run's status folder) the kernel being compiled is written to ``status/helper``
-    and an entry the run is compiling (``status/run``) is skipped."""
+    With ``status`` (the run's status folder: the helper process) the kernel being compiled is written to
+    ``status/helper`` and an entry the run is compiling (``status/run``) is skipped; ``skip_status`` (a
+    status file: the run's share) names the one kernel to skip."""
     from openfloat.core.numba_compiles import CompileTracker
 
     own = _Status(status, "helper").register() if status is not None else None
+    skip = Path(status) / "run" if status is not None else skip_status
     with CompileTracker() as ct:
         for e in (reversed(entries) if reverse else entries):
             r = _resolve(e)
             if r is None:
                 continue
             disp, sig = r
-            if status is not None and _read(Path(status) / "run") == _name(disp):
+            if sig in disp.overloads or (skip is not None and _read(skip) == _name(disp)):
                 continue
             try:
                 disp.compile(sig)
@@ -256,6 +292,7 @@ def _record_child(deck_path: str, out: str, t_max: float) -> None:
 
     deck = load_deck(deck_path)
     seen: list = []
+    phase = ["init"]
 
     class Recorder(CompileTracker):
         def _on_end(self, event):
@@ -266,12 +303,12 @@ def _record_child(deck_path: str, out: str, t_max: float) -> None:
             if nested or fn is None or not fn.__module__.startswith("openfloat."):
                 return
             args = tuple(event.data["args"])
-            seen.append({"module": fn.__module__, "qualname": fn.__qualname__,
+            seen.append({"module": fn.__module__, "qualname": fn.__qualname__, "phase": phase[0],
                          "signature": ", ".join(str(a) for a in args),
                          "types": base64.b64encode(pickle.dumps(args)).decode()})
 
     with Recorder():
-        run(deck, t_max=t_max)
+        run(deck, t_max=t_max, on_init=lambda sim: phase.__setitem__(0, "run"))
     Path(out).write_text(json.dumps({"key": deck_key(deck), "kernels": seen}))
 
 
@@ -297,7 +334,7 @@ def record(deck_paths: list[str], *, t_max: float = 1.0, path: Path = SIGNATURES
 
 def main(argv: list[str]) -> int:
     if argv[:1] == ["--compile"]:
-        compile_kernels(kernel_list(argv[1]), reverse=True, status=Path(argv[2]) if len(argv) > 2 else None)
+        compile_kernels(helper_order(kernel_list(argv[1])), status=Path(argv[2]) if len(argv) > 2 else None)
         return 0
     if argv[:1] == ["--record-child"]:
         _record_child(argv[1], argv[2], float(argv[3]))

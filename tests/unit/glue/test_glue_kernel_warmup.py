@@ -37,3 +37,36 @@ def test_flagship_module_set_has_a_kernel_list():
     deck = load_deck(PROJECT_ROOT / "examples" / "nrel5mw_tlp.yaml")
     assert kw.kernel_list(kw.deck_key(deck)), kw.deck_key(deck)
 
+
+
+def test_helper_order_takes_the_run_phase_first_and_an_unphased_list_from_its_end():
+    init = [{"qualname": f"i{k}", "phase": "init"} for k in range(3)]
+    later = [{"qualname": f"r{k}", "phase": "run"} for k in range(4)]
+    entries = init[:2] + later[:2] + init[2:] + later[2:]
+    order = kw.helper_order(entries)
+    assert [e["qualname"] for e in order] == ["r0", "r1", "r2", "r3", "i0", "i1", "i2"]
+    unphased = [{"qualname": e["qualname"]} for e in entries]
+    assert kw.helper_order(unphased) == unphased[::-1]
+
+
+def test_flagship_list_marks_the_init_kernels_before_the_run_kernels():
+    """The recorder marks each kernel with the phase of its first call; the module set-up comes first."""
+    deck = load_deck(PROJECT_ROOT / "examples" / "nrel5mw_tlp.yaml")
+    phases = [e.get("phase") for e in kw.kernel_list(kw.deck_key(deck))]
+    assert set(phases) == {"init", "run"}, f"re-record {kw.SIGNATURES.name}: phases {set(phases)}"
+    first_run = phases.index("run")
+    assert all(p == "run" for p in phases[first_run:])
+
+
+def test_compile_kernels_skips_the_kernel_the_other_process_is_compiling(tmp_path):
+    entry = next(e for _, e in _entries() if e["qualname"] == "first_out_of_bounds")
+    disp, sig = kw._resolve(entry)
+    if sig in disp.overloads:
+        pytest.skip("already compiled in this process")
+    status = tmp_path / "helper"
+    status.write_text(kw._name(disp))
+    assert kw.compile_kernels([entry], reverse=True, skip_status=status) == 0
+    assert sig not in disp.overloads
+    status.write_text("")
+    kw.compile_kernels([entry], reverse=True, skip_status=status)
+    assert sig in disp.overloads
