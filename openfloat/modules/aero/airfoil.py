@@ -34,7 +34,7 @@ from openfloat.core.errors import DataFileError
 from .bl_steady_state import UA_BL_GONZALEZ, UA_BL_MINNEMA_PIERCE, bl_steady_coefficients
 
 __all__ = ["Polar", "PackedPolars", "UA_INDEX", "polar_from_table", "pack_polars", "polar_eval",
-           "polar_eval_ua", "blend_polars", "estimate_alpha0_slope", "separation_function"]
+           "polar_eval_ua", "polar_eval_call", "blend_polars", "estimate_alpha0_slope", "separation_function"]
 
 #: Columns of PackedPolars.ua (one row per table).
 UA_INDEX = {"alpha0": 0, "cl_alpha": 1, "A1": 2, "A2": 3, "b1": 4, "b2": 5, "T_f0": 6,
@@ -323,6 +323,14 @@ def polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha, re
     a = _wrap(alpha)
     t0, t1, w = _table_weights(af_off, logre, iaf, re)
     return _lookup3(p_alpha, p_cl, p_cd, p_cm, tab_off, t0, t1, w, a)
+
+
+@numba.njit(cache=True, _nrt=False)
+def polar_eval_call(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha, re):
+    """:func:`polar_eval` as an ordinary call, for paths that are rarely taken: one compiled copy
+    shared by its callers, where each inlined copy adds about 1.5 s to the first compile of a kernel
+    (a call costs tens of ns, so the hot paths keep polar_eval inlined)."""
+    return polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha, re)
 
 
 @numba.njit(cache=True, inline="always")

@@ -73,7 +73,7 @@ import math
 import numba
 import numpy as np
 
-from .airfoil import UA_INDEX, polar_eval
+from .airfoil import UA_INDEX, polar_eval, polar_eval_call
 
 # ---- state layout ----------------------------------------------------------------------------
 K_ALPHA = 0          # raw alpha of the last step
@@ -197,7 +197,7 @@ def _cutout_weight(alpha, a0, cut):
 def _blend(cl, cd, cm, alpha, t, iaf, re, p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, p_ua):
     w = _cutout_weight(alpha, p_ua[t, _IA0], p_ua[t, _ICUT])
     if w > 0.0:
-        cls, cds, cms = polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha, re)
+        cls, cds, cms = polar_eval_call(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha, re)
         cl = (1.0 - w) * cl + w * cls
         cd = (1.0 - w) * cd + w * cds
         cm = (1.0 - w) * cm + w * cms
@@ -217,7 +217,7 @@ def bl_steady_point(alpha, U, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off
                     p_ua):
     """(cl, cd, cm) of the model in steady flow at (alpha, U): the fixed point of bl_chain."""
     if not bl_active(iaf, af_off, p_ua) or U < U_MIN:
-        return polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha, re)
+        return polar_eval_call(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha, re)
     t = af_off[iaf]
     a0 = p_ua[t, _IA0]
     cd0 = p_ua[t, _ICD0]
@@ -460,14 +460,16 @@ def bl_coefs(x, alpha, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_
     K_READY = 0) the model's steady state; at step 0 the stored outputs of the state's time.
     """
     if not bl_active(iaf, af_off, p_ua) or U < U_MIN:
-        return polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha, re)
+        return polar_eval_call(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha, re)
     if x.shape[0] < UA_NX or x[K_READY] == 0.0:
         return bl_steady_point(alpha, U, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off,
                                logre, p_ua)
     s = x[K_STEP]
     if s <= 0.0:
         return x[K_CL], x[K_CD], x[K_CM]
-    r = bl_chain(x, alpha, U, chord, s, iaf, re, False, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off,
+    # store as a run-time bool (s > 0 here, so False), not the literal False: numba compiles one
+    # specialisation per literal argument value, and bl_step's call would compile bl_chain again
+    r = bl_chain(x, alpha, U, chord, s, iaf, re, s <= 0.0, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off,
                  af_off, logre, p_ua)
     return r[0], r[1], r[2]
 
@@ -484,5 +486,6 @@ def bl_step(dt, x, alpha, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, t
         return
     if dt <= 0.0:
         return
-    bl_chain(x, alpha, U, chord, dt, iaf, re, True, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off,
+    # store = not (dt <= 0) (True here) as a run-time bool: the same bl_chain specialisation as bl_coefs'
+    bl_chain(x, alpha, U, chord, dt, iaf, re, not (dt <= 0.0), p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off,
              logre, p_ua)

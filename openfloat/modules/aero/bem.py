@@ -44,6 +44,10 @@ with it, every inlined helper taking arrays (polar lookup, residual) increfs and
 array per call, which was more than half of bem_rotor's time. An allocation added to them
 fails at compile time.
 
+Compile time: every polar lookup inlined (numba IR, ``inline="always"``) into a kernel adds about
+1.5 s to its first compile; the lookups of the UA models share one site each in ua_coefs (UA_NONE
+included) and the rarely taken ones are calls (airfoil.polar_eval_call).
+
 Cache note: numba keys a cached kernel on its own file's time stamp, and the helpers it calls
 (airfoil, unsteady, beddoes_leishman, dbemt) are compiled into it; after a change of one of
 those, edit this file too or the cached bem_rotor keeps the former helper.
@@ -450,16 +454,12 @@ def bem_rotor(pos, frames, theta, chord, r_loc, dr, af_idx, v_wind, v_struct, hu
             W = math.sqrt(ux * ux + uy * uy)
             alpha = phi - th
             re = W * c / kin_visc
-            if ua_mode != UA_NONE:
-                adot = 0.0
-                if dt_ua > 0.0:
-                    adot = (alpha - alpha_prev[b, i]) / dt_ua
-                cl, cd, cm = ua_coefs(ua_mode, ua_x[b, i], alpha, adot, W, c, iaf, re, p_alpha,
-                                      p_cl, p_cd, p_cm, p_sep, tab_off, af_off, logre,
-                                      p_ua)
-            else:
-                cl, cd, cm = polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf,
-                                        alpha, re)
+            adot = 0.0
+            if ua_mode != UA_NONE and dt_ua > 0.0:
+                adot = (alpha - alpha_prev[b, i]) / dt_ua
+            # UA_NONE too (ua_coefs' static polar at alpha: one inlined polar lookup for all modes)
+            cl, cd, cm = ua_coefs(ua_mode, ua_x[b, i], alpha, adot, W, c, iaf, re, p_alpha,
+                                  p_cl, p_cd, p_cm, p_sep, tab_off, af_off, logre, p_ua)
             q = 0.5 * rho * W * W
             sp = math.sin(phi)
             cp = math.cos(phi)

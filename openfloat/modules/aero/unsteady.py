@@ -71,7 +71,7 @@ import numba
 import numpy as np
 
 from .airfoil import UA_INDEX, polar_eval, polar_eval_bl, polar_eval_ua
-from .beddoes_leishman import UA_NX, bl_coefs, bl_init, bl_step
+from .beddoes_leishman import UA_NX, bl_active, bl_coefs, bl_init, bl_step
 from .bl_steady_state import UA_BL_GONZALEZ, UA_BL_MINNEMA_PIERCE
 
 UA_NONE = 0
@@ -167,32 +167,41 @@ def ua_init(mode, alpha, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, ta
 
 @numba.njit(cache=True, inline="always")
 def ua_coefs(mode, x, alpha, alpha_dot, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off, logre, p_ua):
-    """Unsteady (cl, cd, cm) from the states x and the current inputs (direct feedthrough)."""
+    """Unsteady (cl, cd, cm) from the states x and the current inputs (direct feedthrough);
+    UA_NONE (and every model where it is off: below U_MIN, beyond UACutout, airfoils without UA)
+    the static polar at alpha.
+
+    Inlined into bem_rotor, so each polar lookup written here is compiled into it: one site per
+    lookup kind (static at alpha_L = alpha, or alpha_E for HGM; f_st at alpha_L; the B-L steady
+    state) instead of one per model, about 1.5 s of first compile each."""
     if mode == UA_BL:
-        return bl_coefs(x, alpha, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off,
-                        logre, p_ua)
-    if (mode == UA_BL_QS or mode == UA_BL_QS_GONZALEZ) and U >= U_MIN:
+        if U >= U_MIN and bl_active(iaf, af_off, p_ua):
+            return bl_coefs(x, alpha, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off,
+                            logre, p_ua)
+    elif (mode == UA_BL_QS or mode == UA_BL_QS_GONZALEZ) and U >= U_MIN:
         return polar_eval_bl(p_alpha, p_sep, p_cm, tab_off, af_off, logre, iaf, alpha, re,
                              2 if mode == UA_BL_QS else 4)
-    cl_s, cd_s, cm_s = polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, alpha,
-                                  re)
-    if mode == UA_BL_QS or mode == UA_BL_QS_GONZALEZ:
-        return cl_s, cd_s, cm_s                    # below U_MIN: static polar
     t = _ua_row(af_off, iaf)
     a0 = p_ua[t, _IA0]
-    if mode == UA_NONE or U < U_MIN or abs(alpha - a0) > p_ua[t, _ICUT]:
+    # HGM / Oye on (B-L and the B-L steady state below U_MIN, UA_NONE: static polar at alpha)
+    dyn = (mode == UA_HGM or mode == UA_OYE) and not (U < U_MIN or abs(alpha - a0) > p_ua[t, _ICUT])
+    aL = alpha
+    if dyn and mode == UA_HGM:
+        A1 = p_ua[t, _IA1]
+        A2 = p_ua[t, _IA2]
+        aL = alpha * (1.0 - A1 - A2) + x[0] + x[1]      # alpha_E
+    cl_s, cd_s, cm_s = polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, aL, re)
+    if not dyn:
         return cl_s, cd_s, cm_s
     cla = p_ua[t, _ICLA]
     x4 = min(max(x[3], 0.0), 1.0)
+    fst, clfs = polar_eval_ua(p_alpha, p_sep, tab_off, af_off, logre, iaf, aL, re)
     if mode == UA_OYE:
-        fst, clfs = polar_eval_ua(p_alpha, p_sep, tab_off, af_off, logre, iaf, alpha, re)
         return cl_s + (x4 - fst) * (cla * (alpha - a0) - clfs), cd_s, cm_s
     Tu = 0.5 * chord / U
-    A1 = p_ua[t, _IA1]
-    A2 = p_ua[t, _IA2]
-    aE = alpha * (1.0 - A1 - A2) + x[0] + x[1]
-    fstE, clfsE = polar_eval_ua(p_alpha, p_sep, tab_off, af_off, logre, iaf, aE, re)
-    clE, cdE, cmE = polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, aE, re)
+    aE = aL
+    fstE, clfsE = fst, clfs
+    clE, cdE, cmE = cl_s, cd_s, cm_s
     nc = math.pi * Tu * alpha_dot
     # = x4 cl_a (aE - a0) + (1 - x4) cl_fs(aE) + [cl_st(aE) - decomposition of cl_st at aE]
     cl = clE + (x4 - fstE) * (cla * (aE - a0) - clfsE) + nc
@@ -213,25 +222,23 @@ def ua_deriv(mode, x, alpha, alpha_dot, U, U_dot, chord, iaf, re, p_alpha, p_cl,
     t = _ua_row(af_off, iaf)
     Tu = 0.5 * chord / U
     tf = p_ua[t, _ITF] * Tu
-    if mode == UA_OYE:
-        fst, _ = polar_eval_ua(p_alpha, p_sep, tab_off, af_off, logre, iaf, alpha, re)
-        dx[3] = (fst - x[3]) / tf
-        return
-    a0 = p_ua[t, _IA0]
-    cla = p_ua[t, _ICLA]
-    A1 = p_ua[t, _IA1]
-    A2 = p_ua[t, _IA2]
-    b1 = p_ua[t, _IB1]
-    b2 = p_ua[t, _IB2]
-    ud = U_dot / U
-    dx[0] = -(b1 / Tu + ud) * x[0] + b1 * A1 * alpha / Tu
-    dx[1] = -(b2 / Tu + ud) * x[1] + b2 * A2 * alpha / Tu
-    aE = alpha * (1.0 - A1 - A2) + x[0] + x[1]
-    nc = math.pi * Tu * alpha_dot
-    clp = cla * (aE - a0) + nc
-    tp = p_ua[t, _ITP] * Tu
-    dx[2] = (clp - x[2]) / tp
-    aF = (x[2] - nc) / cla + a0
+    aF = alpha                    # Oye: f_st at alpha; HGM: at alpha_F (one inlined lookup)
+    if mode != UA_OYE:
+        a0 = p_ua[t, _IA0]
+        cla = p_ua[t, _ICLA]
+        A1 = p_ua[t, _IA1]
+        A2 = p_ua[t, _IA2]
+        b1 = p_ua[t, _IB1]
+        b2 = p_ua[t, _IB2]
+        ud = U_dot / U
+        dx[0] = -(b1 / Tu + ud) * x[0] + b1 * A1 * alpha / Tu
+        dx[1] = -(b2 / Tu + ud) * x[1] + b2 * A2 * alpha / Tu
+        aE = alpha * (1.0 - A1 - A2) + x[0] + x[1]
+        nc = math.pi * Tu * alpha_dot
+        clp = cla * (aE - a0) + nc
+        tp = p_ua[t, _ITP] * Tu
+        dx[2] = (clp - x[2]) / tp
+        aF = (x[2] - nc) / cla + a0
     fst, _ = polar_eval_ua(p_alpha, p_sep, tab_off, af_off, logre, iaf, aF, re)
     dx[3] = (fst - x[3]) / tf
 
