@@ -45,8 +45,9 @@ array per call, which was more than half of bem_rotor's time. An allocation adde
 fails at compile time.
 
 Compile time: every polar lookup inlined (numba IR, ``inline="always"``) into a kernel adds about
-1.5 s to its first compile; the lookups of the UA models share one site each in ua_coefs (UA_NONE
-included) and the rarely taken ones are calls (airfoil.polar_eval_call).
+1.5 s to its first compile; all UA models (UA_NONE included) share two lookup sites in ua_coefs (the
+cl, cd, cm columns, static or of the B-L steady state, and f_st, cl_fs) and the rarely taken ones are
+calls (airfoil.polar_eval_call).
 
 Cache note: numba keys a cached kernel on its own file's time stamp, and the helpers it calls
 (airfoil, unsteady, beddoes_leishman, dbemt) are compiled into it; after a change of one of

@@ -60,7 +60,7 @@ Public API
 
 The per-node kernels are compiled without numba's runtime (``_nrt=False``: no reference counting of
 the polar arrays at each per-node call; HGM/Oye updates 3.5x, B-L 2x faster); ``ua_init`` allocates
-and keeps it.
+and keeps it (ua_init_all fills the states in place without it).
 """
 
 from __future__ import annotations
@@ -70,7 +70,7 @@ import math
 import numba
 import numpy as np
 
-from .airfoil import UA_INDEX, polar_eval, polar_eval_bl, polar_eval_ua
+from .airfoil import UA_INDEX, polar_eval, polar_eval_ua
 from .beddoes_leishman import UA_NX, bl_active, bl_coefs, bl_init, bl_step
 from .bl_steady_state import UA_BL_GONZALEZ, UA_BL_MINNEMA_PIERCE
 
@@ -150,18 +150,27 @@ def _ua_row(af_off, iaf):
     return af_off[iaf]
 
 
-@numba.njit(cache=True)
-def ua_init(mode, alpha, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off,
-            af_off, logre, p_ua):
-    """Steady-state UA states for a constant alpha."""
-    x = np.zeros(4)
+@numba.njit(cache=True, _nrt=False)
+def _ua_init_into(mode, x, alpha, iaf, re, p_alpha, p_sep, tab_off, af_off, logre, p_ua):
+    """Steady-state HGM / Oye states for a constant alpha into x[:4] (x[:3] = 0 but for HGM)."""
     t = _ua_row(af_off, iaf)
     fst, _ = polar_eval_ua(p_alpha, p_sep, tab_off, af_off, logre, iaf, alpha, re)
+    x[0] = 0.0
+    x[1] = 0.0
+    x[2] = 0.0
     if mode == UA_HGM:
         x[0] = p_ua[t, _IA1] * alpha
         x[1] = p_ua[t, _IA2] * alpha
         x[2] = p_ua[t, _ICLA] * (alpha - p_ua[t, _IA0])
     x[3] = fst
+
+
+@numba.njit(cache=True)
+def ua_init(mode, alpha, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off,
+            af_off, logre, p_ua):
+    """Steady-state UA states for a constant alpha."""
+    x = np.zeros(4)
+    _ua_init_into(mode, x, alpha, iaf, re, p_alpha, p_sep, tab_off, af_off, logre, p_ua)
     return x
 
 
@@ -171,26 +180,31 @@ def ua_coefs(mode, x, alpha, alpha_dot, U, chord, iaf, re, p_alpha, p_cl, p_cd, 
     UA_NONE (and every model where it is off: below U_MIN, beyond UACutout, airfoils without UA)
     the static polar at alpha.
 
-    Inlined into bem_rotor, so each polar lookup written here is compiled into it: one site per
-    lookup kind (static at alpha_L = alpha, or alpha_E for HGM; f_st at alpha_L; the B-L steady
-    state) instead of one per model, about 1.5 s of first compile each."""
-    if mode == UA_BL:
-        if U >= U_MIN and bl_active(iaf, af_off, p_ua):
-            return bl_coefs(x, alpha, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off,
-                            logre, p_ua)
-    elif (mode == UA_BL_QS or mode == UA_BL_QS_GONZALEZ) and U >= U_MIN:
-        return polar_eval_bl(p_alpha, p_sep, p_cm, tab_off, af_off, logre, iaf, alpha, re,
-                             2 if mode == UA_BL_QS else 4)
+    Inlined into bem_rotor, so each polar lookup written here is compiled into it: two sites, the
+    (cl, cd, cm) columns at alpha_L (alpha, or alpha_E for HGM; the B-L steady state's cl, cd rows of
+    p_sep for UA_BL_QS*: airfoil.polar_eval_bl) and f_st, cl_fs at alpha_L, instead of one per model
+    (about 1.5 s of first compile each)."""
+    if mode == UA_BL and U >= U_MIN and bl_active(iaf, af_off, p_ua):
+        return bl_coefs(x, alpha, U, chord, iaf, re, p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off, af_off,
+                        logre, p_ua)
     t = _ua_row(af_off, iaf)
     a0 = p_ua[t, _IA0]
-    # HGM / Oye on (B-L and the B-L steady state below U_MIN, UA_NONE: static polar at alpha)
-    dyn = (mode == UA_HGM or mode == UA_OYE) and not (U < U_MIN or abs(alpha - a0) > p_ua[t, _ICUT])
+    c_l = p_cl
+    c_d = p_cd
     aL = alpha
-    if dyn and mode == UA_HGM:
-        A1 = p_ua[t, _IA1]
-        A2 = p_ua[t, _IA2]
-        aL = alpha * (1.0 - A1 - A2) + x[0] + x[1]      # alpha_E
-    cl_s, cd_s, cm_s = polar_eval(p_alpha, p_cl, p_cd, p_cm, tab_off, af_off, logre, iaf, aL, re)
+    dyn = False
+    if (mode == UA_BL_QS or mode == UA_BL_QS_GONZALEZ) and U >= U_MIN:
+        row = 2 if mode == UA_BL_QS else 4     # the B-L steady state: airfoil.polar_eval_bl(..., row)
+        c_l = p_sep[row]
+        c_d = p_sep[row + 1]
+    else:
+        # HGM / Oye on (else B-L and the B-L steady state below U_MIN, UA_NONE: static polar at alpha)
+        dyn = (mode == UA_HGM or mode == UA_OYE) and not (U < U_MIN or abs(alpha - a0) > p_ua[t, _ICUT])
+        if dyn and mode == UA_HGM:
+            A1 = p_ua[t, _IA1]
+            A2 = p_ua[t, _IA2]
+            aL = alpha * (1.0 - A1 - A2) + x[0] + x[1]      # alpha_E
+    cl_s, cd_s, cm_s = polar_eval(p_alpha, c_l, c_d, p_cm, tab_off, af_off, logre, iaf, aL, re)
     if not dyn:
         return cl_s, cd_s, cm_s
     cla = p_ua[t, _ICLA]
@@ -318,10 +332,11 @@ def ua_step_all(mode, dt, x, alpha_old, alpha_new, U_old, U_new, chord, af_idx, 
                     p_cm, p_sep, tab_off, af_off, logre, p_ua, wk)
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, _nrt=False)
 def ua_init_all(mode, x, alpha, U, chord, af_idx, re, p_alpha, p_cl, p_cd, p_cm, p_sep,
                 tab_off, af_off, logre, p_ua):
-    """Steady UA states for all nodes (x (nb, nn, UA_NX) filled in place; HGM/Oye use [:4])."""
+    """Steady UA states for all nodes (x (nb, nn, UA_NX) filled in place; HGM/Oye use [:4]).
+    Allocates nothing (``_nrt=False``: no reference counting to compile)."""
     nb, nn = alpha.shape
     for b in range(nb):
         for i in range(nn):
@@ -329,6 +344,5 @@ def ua_init_all(mode, x, alpha, U, chord, af_idx, re, p_alpha, p_cl, p_cd, p_cm,
                 bl_init(x[b, i], alpha[b, i], U[b, i], af_idx[b, i], re[b, i], p_alpha, p_cl, p_cd, p_cm,
                         p_sep, tab_off, af_off, logre, p_ua)
                 continue
-            x[b, i, :4] = ua_init(mode, alpha[b, i], U[b, i], chord[b, i], af_idx[b, i],
-                                 re[b, i], p_alpha, p_cl, p_cd, p_cm, p_sep, tab_off,
-                                 af_off, logre, p_ua)
+            _ua_init_into(mode, x[b, i], alpha[b, i], af_idx[b, i], re[b, i], p_alpha, p_sep, tab_off,
+                          af_off, logre, p_ua)
