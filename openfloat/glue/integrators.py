@@ -15,6 +15,7 @@
 
 from __future__ import annotations
 
+import math
 from typing import Callable
 
 import numpy as np
@@ -64,7 +65,7 @@ class GeneralizedAlpha:
 
     def __init__(self, rho_inf: float = 1.0, jacobian_refresh: int = 200, max_iter: int = 10,
                  rtol: float = 1e-4, atol: float = 1e-6, predictor: str = "previous",
-                 rate_refresh: float = 0.3):
+                 rate_refresh: float = 0.3, azimuth_index: int | None = None, azimuth_sectors: int = 0):
         rho = float(rho_inf)
         self.am = (3.0 - rho) / (2.0 * (1.0 + rho))
         self.af = 1.0 / (1.0 + rho)
@@ -77,6 +78,10 @@ class GeneralizedAlpha:
             raise ValueError(predictor)
         self.predictor = predictor
         self.rate_refresh = float(rate_refresh)
+        self.azimuth_index = azimuth_index if int(azimuth_sectors) > 0 else None
+        self.azimuth_sectors = int(azimuth_sectors)
+        self._sector = None     # azimuth sector of the active factorization
+        self._sectors = {}      # the other sectors' (factorization, age, stale)
         self._lu = None
         self._dt = None
         self._age = 0
@@ -113,6 +118,7 @@ class GeneralizedAlpha:
         self._lu = scipy.linalg.lu_factor(S)
         if self._dt != dt:
             self._g = []
+            self._sectors = {}  # factorized with the former dt
         self._dt = dt
         self._age = 0
         self._stale = False
@@ -149,7 +155,20 @@ class GeneralizedAlpha:
             err_prev = err
         return False, rate
 
+    def _enter_sector(self, y: np.ndarray) -> None:
+        """Make the factorization of the rotor azimuth's sector the active one (None: not made yet)."""
+        k = int(math.floor((y[self.azimuth_index] % (2.0 * math.pi)) * self.azimuth_sectors / (2.0 * math.pi)))
+        k = min(k, self.azimuth_sectors - 1)
+        if k == self._sector:
+            return
+        if self._sector is not None and self._lu is not None:
+            self._sectors[self._sector] = (self._lu, self._age, self._stale)
+        self._lu, self._age, self._stale = self._sectors.pop(k, (None, 0, False))
+        self._sector = k
+
     def step(self, f: Rhs, t: float, y: np.ndarray, dt: float, ydot_committed: np.ndarray):
+        if self.azimuth_index is not None:
+            self._enter_sector(y)
         if self._lu is None or self._dt != dt or self._age >= self.refresh or self._stale:
             self._factor(f, t, y, dt)
         self._age += 1

@@ -134,7 +134,8 @@ class Simulation:
         self._wire()
         self.integrator = make_integrator(sim["integrator"], **(
             {"rho_inf": sim["rho_inf"], "jacobian_refresh": sim["jacobian_refresh"], "rtol": sim["newton_rtol"],
-             "atol": sim["newton_atol"]}
+             "atol": sim["newton_atol"], "azimuth_index": self._rotor_azimuth_state(),
+             "azimuth_sectors": sim["jacobian_azimuth_sectors"]}
             if sim["integrator"] == "generalized_alpha" else {}))
         self._build_channels()
         self.n_eval = 0
@@ -304,6 +305,12 @@ class Simulation:
         self._row = np.zeros(len(names))
 
     # ---- the input-output solve -----------------------------------------------------------
+    def _rotor_azimuth_state(self) -> int | None:
+        """Index of the rotor azimuth (the structure's state ``GeAz``) in the coupled state, if there is one."""
+        st = self.structure
+        names = list(st.module.state_names(st.p))
+        return names.index("GeAz") if names.count("GeAz") == 1 else None
+
     def _set_states(self, y: np.ndarray) -> None:
         st = self.structure
         n = st.x.x.size

@@ -30,6 +30,10 @@ SIMULATION = {
                      description="generalized-alpha spectral radius at infinite frequency (1 = no numerical damping)"),
     "jacobian_refresh": Field("int", "steps", minimum=1, default=200,
                               description="generalized-alpha: steps between Jacobian refreshes"),
+    "jacobian_azimuth_sectors": Field("int", minimum=0, default=12,
+                                      description="generalized-alpha: one Jacobian per rotor-azimuth sector of "
+                                                  "360/N deg, reused when the rotor comes back (0: one for all "
+                                                  "azimuths; decks without a rotor azimuth state: ignored)"),
     "newton_rtol": Field("float", minimum=0.0, exclusive_minimum=True, default=1e-4,
                          description="generalized-alpha: relative tolerance of the Newton correction of the "
                                      "end-of-step state (weighted max norm atol + rtol |y|)"),

@@ -6,8 +6,11 @@ makes the list stale: regenerate it with ``python -m openfloat.glue.kernel_warmu
 the flagship's module set has a list, so its first run gets the helper.
 """
 
+import base64
 import inspect
+import pickle
 
+import numba
 import pytest
 
 from openfloat.core.paths import PROJECT_ROOT
@@ -58,15 +61,21 @@ def test_flagship_list_marks_the_init_kernels_before_the_run_kernels():
     assert all(p == "run" for p in phases[first_run:])
 
 
+def _probe(x):
+    return x + 1.0
+
+
+_probe_kernel = numba.njit(_probe)     # compiled by the test below only (no disk cache)
+
+
 def test_compile_kernels_skips_the_kernel_the_other_process_is_compiling(tmp_path):
-    entry = next(e for _, e in _entries() if e["qualname"] == "first_out_of_bounds")
+    entry = {"module": __name__, "qualname": "_probe_kernel",
+             "types": base64.b64encode(pickle.dumps((numba.types.float64,))).decode()}
     disp, sig = kw._resolve(entry)
-    if sig in disp.overloads:
-        pytest.skip("already compiled in this process")
     status = tmp_path / "helper"
     status.write_text(kw._name(disp))
     assert kw.compile_kernels([entry], reverse=True, skip_status=status) == 0
     assert sig not in disp.overloads
     status.write_text("")
-    kw.compile_kernels([entry], reverse=True, skip_status=status)
+    assert kw.compile_kernels([entry], reverse=True, skip_status=status) == 1
     assert sig in disp.overloads
