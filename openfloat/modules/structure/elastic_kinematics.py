@@ -46,9 +46,13 @@ import numpy as np
 
 from openfloat.core.frames import rotation_matrix_into as tait_bryan  # R = Rz Ry Rx, in place
 
-# The per-frame and per-node helpers are inlined into ``kinematics`` (numba IR, inline="always"):
-# the same operations in the same order (identical results) without the call and the reference
-# counting of their ~15 array arguments at each of the ~170 calls (kinematics 1.35x faster).
+# The per-frame and per-node helpers are inlined into ``kinematics`` by LLVM (``forceinline``:
+# alwaysinline), not in numba IR (inline="always"): the same operations in the same order (identical
+# results, same speed) without the call and the reference counting of their ~15 array arguments at
+# each of the ~170 calls, but typed and lowered once instead of once per call site (IR inlining
+# re-types every copy: compile of ensure_kinematics 31 s -> 16 s, issue 19). Integer arguments are
+# passed as int(...): a Literal[int] argument (a constant) makes numba compile one specialisation
+# per distinct constant (22 of the 6 helpers instead of 6).
 # ``kinematics`` allocates nothing (scratch carved from its work argument, DOF columns as tuples)
 # and is compiled without numba's runtime (``_nrt=False``): no reference counting of the views.
 
@@ -73,14 +77,14 @@ def point_layout(n_tower: int, n_blades: int, n_blade_nodes: int) -> dict:
     return d
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, _nrt=False, forceinline=True)
 def _cross_into(a0, a1, a2, b0, b1, b2, out, i):
     out[i, 0] = a1 * b2 - a2 * b1
     out[i, 1] = a2 * b0 - a0 * b2
     out[i, 2] = a0 * b1 - a1 * b0
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, _nrt=False, forceinline=True)
 def axis_rotation(axis, angle, out):
     """Rotation matrix about coordinate axis 0 (x), 1 (y) or 2 (z)."""
     c, s = np.cos(angle), np.sin(angle)
@@ -107,7 +111,7 @@ def axis_rotation(axis, angle, out):
         out[1, 1] = c
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, _nrt=False, forceinline=True)
 def _child(p, c, Rrel, d, O, R, Jv, Jw, V, W, AB, WB, tmp3, kmax):
     """Frame c rigidly attached to frame p at offset d (p coordinates), relative rotation Rrel.
     Columns >= kmax of the parent's partials are zero (they are zeroed in the child)."""
@@ -137,15 +141,15 @@ def _child(p, c, Rrel, d, O, R, Jv, Jw, V, W, AB, WB, tmp3, kmax):
         Jv[c, 0, k] = Jv[p, 0, k] - (D1 * a2 - D2 * a1)
         Jv[c, 1, k] = Jv[p, 1, k] - (D2 * a0 - D0 * a2)
         Jv[c, 2, k] = Jv[p, 2, k] - (D0 * a1 - D1 * a0)
-    _cross_into(w0, w1, w2, D0, D1, D2, tmp3, 0)          # w x D
-    _cross_into(w0, w1, w2, tmp3[0, 0], tmp3[0, 1], tmp3[0, 2], tmp3, 1)   # w x (w x D)
-    _cross_into(WB[p, 0], WB[p, 1], WB[p, 2], D0, D1, D2, tmp3, 2)
+    _cross_into(w0, w1, w2, D0, D1, D2, tmp3, int(0))          # w x D
+    _cross_into(w0, w1, w2, tmp3[0, 0], tmp3[0, 1], tmp3[0, 2], tmp3, int(1))   # w x (w x D)
+    _cross_into(WB[p, 0], WB[p, 1], WB[p, 2], D0, D1, D2, tmp3, int(2))
     for i in range(3):
         V[c, i] = V[p, i] + tmp3[0, i]
         AB[c, i] = AB[p, i] + tmp3[1, i] + tmp3[2, i]
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, _nrt=False, forceinline=True)
 def _spin(c, axis, angle, rate, k1, k2, R, Jw, W, WB, Rtmp):
     """Rotate frame c about its own coordinate axis by ``angle`` driven by DOFs k1 (+ k2) with
     total rate ``rate`` (k < 0: no DOF, prescribed constant angle)."""
@@ -172,7 +176,7 @@ def _spin(c, axis, angle, rate, k1, k2, R, Jw, W, WB, Rtmp):
             R[c, i, j] = r0 * Rtmp[0, j] + r1 * Rtmp[1, j] + r2 * Rtmp[2, j]
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, _nrt=False, forceinline=True)
 def _point(f, ip, d, dd, cols, ncol, vrel, brel, O, R, Jv, Jw, V, W, AB, WB,
            P_pos, P_Jv, P_vel, P_ab, kmax):
     """Point ip at d (frame f coordinates) with local partials dd[:, m] for DOFs cols[m]
@@ -216,7 +220,7 @@ def _point(f, ip, d, dd, cols, ncol, vrel, brel, O, R, Jv, Jw, V, W, AB, WB,
                    + R[f, 2, 0] * brel[0] + R[f, 2, 1] * brel[1] + R[f, 2, 2] * brel[2])
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, _nrt=False, forceinline=True)
 def _node_rotation(f, ip, sx, sy, cx, cy, ncol, R, Jw, W, P_R, P_Jw, P_w, Rtmp, Rtmp2, kmax, u):
     """Orientation and partial angular velocities of a beam node in frame f whose local slopes
     are dx/dz = sum sx[m] q, dy/dz = sum sy[m] q (columns cx/cy): R = R_f Ry(ty) Rx(tx),
@@ -247,8 +251,8 @@ def _node_rotation(f, ip, sx, sy, cx, cy, ncol, R, Jw, W, P_R, P_Jw, P_w, Rtmp, 
             for i in range(3):
                 P_Jw[ip, i, k] -= R[f, i, 0] * sy[ncol + m]
                 P_w[ip, i] -= R[f, i, 0] * sy[ncol + m] * u[k]
-    axis_rotation(1, ty, Rtmp)
-    axis_rotation(0, tx, Rtmp2)
+    axis_rotation(int(1), ty, Rtmp)
+    axis_rotation(int(0), tx, Rtmp2)
     # T = Ry(ty) Rx(tx) once (same sums as recomputing it per row: identical results)
     t00 = Rtmp[0, 0] * Rtmp2[0, 0] + Rtmp[0, 1] * Rtmp2[1, 0] + Rtmp[0, 2] * Rtmp2[2, 0]
     t01 = Rtmp[0, 0] * Rtmp2[0, 1] + Rtmp[0, 1] * Rtmp2[1, 1] + Rtmp[0, 2] * Rtmp2[2, 1]
@@ -266,7 +270,7 @@ def _node_rotation(f, ip, sx, sy, cx, cy, ncol, R, Jw, W, P_R, P_Jw, P_w, Rtmp, 
         P_R[ip, i, 2] = r0 * t02 + r1 * t12 + r2 * t22
 
 
-@numba.njit(cache=True, _nrt=False)
+@numba.njit(cache=True, _nrt=False, forceinline=True)
 def kinematics(q, u, pitch,
                ref_point, tower_base, tw_h, phi_fa, dphi_fa, ax_fa, phi_ss, dphi_ss, ax_ss,
                ptfm_cm, nac_cm, apex_n, imu_n, tilt, hub_cm, blade_az, precone, hub_rad, bl_r,
@@ -314,20 +318,20 @@ def kinematics(q, u, pitch,
         Jv[F_P, i, i] = 1.0
         Jw[F_P, i, 3 + i] = 1.0
     # platform CM (point 0)
-    cols = (0, 0, 0, 0)
+    cols = (int(0), int(0), int(0), int(0))
     brel[0] = 0.0
     brel[1] = 0.0
     brel[2] = 0.0
     vrel[0] = 0.0
     vrel[1] = 0.0
     vrel[2] = 0.0
-    _point(F_P, 0, ptfm_cm, dd, cols, 0, vrel, brel, O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, 6)
+    _point(int(F_P), int(0), ptfm_cm, dd, cols, int(0), vrel, brel, O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, int(6))
     # ---- tower nodes and top -------------------------------------------------------------
     qf0, qf1, qs0, qs1 = q[I_FA1], q[I_FA2], q[I_SS1], q[I_SS2]
     uf0, uf1, us0, us1 = u[I_FA1], u[I_FA2], u[I_SS1], u[I_SS2]
-    cols = (I_FA1, I_FA2, I_SS1, I_SS2)
-    cx = (I_FA1, I_FA2, -1, -1)
-    cy = (I_SS1, I_SS2, -1, -1)
+    cols = (int(I_FA1), int(I_FA2), int(I_SS1), int(I_SS2))
+    cx = (int(I_FA1), int(I_FA2), int(-1), int(-1))
+    cy = (int(I_SS1), int(I_SS2), int(-1), int(-1))
     for j in range(nt + 1):
         h = tw_h[j]
         axf = 0.5 * (ax_fa[0, 0, j] * qf0 * qf0 + 2.0 * ax_fa[0, 1, j] * qf0 * qf1 + ax_fa[1, 1, j] * qf1 * qf1)
@@ -349,7 +353,7 @@ def kinematics(q, u, pitch,
         brel[2] = -(ax_fa[0, 0, j] * uf0 * uf0 + 2.0 * ax_fa[0, 1, j] * uf0 * uf1 + ax_fa[1, 1, j] * uf1 * uf1
                     + ax_ss[0, 0, j] * us0 * us0 + 2.0 * ax_ss[0, 1, j] * us0 * us1 + ax_ss[1, 1, j] * us1 * us1)
         ip = 1 + j
-        _point(F_P, ip, d, dd4, cols, 4, vrel, brel, O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, 6)
+        _point(int(F_P), ip, d, dd4, cols, int(4), vrel, brel, O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, int(6))
         sx[0] = dphi_fa[0, j] * qf0
         sx[1] = dphi_fa[1, j] * qf1
         sx[2] = dphi_fa[0, j]
@@ -358,7 +362,7 @@ def kinematics(q, u, pitch,
         sy[1] = dphi_ss[1, j] * qs1
         sy[2] = dphi_ss[0, j]
         sy[3] = dphi_ss[1, j]
-        _node_rotation(F_P, ip, sx, sy, cx, cy, 2, R, Jw, W, P_R, P_Jw, P_w, Rtmp, Rtmp2, 6, u)
+        _node_rotation(int(F_P), ip, sx, sy, cx, cy, int(2), R, Jw, W, P_R, P_Jw, P_w, Rtmp, Rtmp2, int(6), u)
     # tower-top frame T (origin = tower-top point)
     itop = 1 + nt
     for i in range(3):
@@ -404,8 +408,8 @@ def kinematics(q, u, pitch,
     WB[F_T, 0] = WB[F_P, 0] + (w1 * wr2 - w2 * wr1) + lb0
     WB[F_T, 1] = WB[F_P, 1] + (w2 * wr0 - w0 * wr2) + lb1
     WB[F_T, 2] = WB[F_P, 2] + (w0 * wr1 - w1 * wr0) + lb2
-    axis_rotation(1, ty, Rtmp)
-    axis_rotation(0, tx, Rtmp2)
+    axis_rotation(int(1), ty, Rtmp)
+    axis_rotation(int(0), tx, Rtmp2)
     for i in range(3):
         for j in range(3):
             tmp3[i, j] = Rtmp[i, 0] * Rtmp2[0, j] + Rtmp[i, 1] * Rtmp2[1, j] + Rtmp[i, 2] * Rtmp2[2, j]
@@ -416,46 +420,46 @@ def kinematics(q, u, pitch,
     d[0] = 0.0
     d[1] = 0.0
     d[2] = 0.0
-    axis_rotation(2, 0.0, Rtmp)
-    _child(F_T, F_N, Rtmp, d, O, R, Jv, Jw, V, W, AB, WB, tmp3, 10)
-    _spin(F_N, 2, q[I_YAW], u[I_YAW], I_YAW, -1, R, Jw, W, WB, Rtmp)
+    axis_rotation(int(2), 0.0, Rtmp)
+    _child(int(F_T), int(F_N), Rtmp, d, O, R, Jv, Jw, V, W, AB, WB, tmp3, int(10))
+    _spin(int(F_N), int(2), q[I_YAW], u[I_YAW], int(I_YAW), int(-1), R, Jw, W, WB, Rtmp)
     vrel[0] = 0.0
     vrel[1] = 0.0
     vrel[2] = 0.0
     brel[2] = 0.0
-    _point(F_N, itop + 1, nac_cm, dd, cols, 0, vrel, brel, O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, 11)
-    _point(F_N, itop + 4, imu_n, dd, cols, 0, vrel, brel, O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, 11)
+    _point(int(F_N), itop + 1, nac_cm, dd, cols, int(0), vrel, brel, O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, int(11))
+    _point(int(F_N), itop + 4, imu_n, dd, cols, int(0), vrel, brel, O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, int(11))
     # ---- shaft and hub ---------------------------------------------------------------------
-    axis_rotation(1, -tilt, Rtmp)
-    _child(F_N, F_S, Rtmp, apex_n, O, R, Jv, Jw, V, W, AB, WB, tmp3, 11)
+    axis_rotation(int(1), -tilt, Rtmp)
+    _child(int(F_N), int(F_S), Rtmp, apex_n, O, R, Jv, Jw, V, W, AB, WB, tmp3, int(11))
     d[0] = 0.0
-    axis_rotation(2, 0.0, Rtmp2)
-    _child(F_S, F_H, Rtmp2, d, O, R, Jv, Jw, V, W, AB, WB, tmp3, 11)
-    _spin(F_H, 0, q[I_GEAZ] + q[I_DRTR], u[I_GEAZ] + u[I_DRTR], I_GEAZ, I_DRTR, R, Jw, W, WB, Rtmp)
+    axis_rotation(int(2), 0.0, Rtmp2)
+    _child(int(F_S), int(F_H), Rtmp2, d, O, R, Jv, Jw, V, W, AB, WB, tmp3, int(11))
+    _spin(int(F_H), int(0), q[I_GEAZ] + q[I_DRTR], u[I_GEAZ] + u[I_DRTR], int(I_GEAZ), int(I_DRTR), R, Jw, W, WB, Rtmp)
     d[0] = hub_cm
-    _point(F_H, itop + 2, d, dd, cols, 0, vrel, brel, O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, 13)
+    _point(int(F_H), itop + 2, d, dd, cols, int(0), vrel, brel, O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, int(13))
     d[0] = 0.0
-    _point(F_H, itop + 3, d, dd, cols, 0, vrel, brel, O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, 13)
+    _point(int(F_H), itop + 3, d, dd, cols, int(0), vrel, brel, O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, int(13))
     # ---- blades ------------------------------------------------------------------------------
     b0 = itop + 5
     for kb in range(nbl):
         fc = F_C0 + kb
         fj = F_C0 + nbl + kb
-        axis_rotation(0, blade_az[kb], Rtmp)
-        axis_rotation(1, precone[kb], Rtmp2)
+        axis_rotation(int(0), blade_az[kb], Rtmp)
+        axis_rotation(int(1), precone[kb], Rtmp2)
         for i in range(3):
             for j in range(3):
                 tmp3[i, j] = Rtmp[i, 0] * Rtmp2[0, j] + Rtmp[i, 1] * Rtmp2[1, j] + Rtmp[i, 2] * Rtmp2[2, j]
         for i in range(3):
             for j in range(3):
                 Rc[i, j] = tmp3[i, j]
-        _child(F_H, fc, Rc, d, O, R, Jv, Jw, V, W, AB, WB, tmp3, 13)
-        axis_rotation(2, -pitch[kb], Rtmp)
-        _child(fc, fj, Rtmp, d, O, R, Jv, Jw, V, W, AB, WB, tmp3, 13)
+        _child(int(F_H), fc, Rc, d, O, R, Jv, Jw, V, W, AB, WB, tmp3, int(13))
+        axis_rotation(int(2), -pitch[kb], Rtmp)
+        _child(fc, fj, Rtmp, d, O, R, Jv, Jw, V, W, AB, WB, tmp3, int(13))
         kq = I_BLADE + 3 * kb
         c0, c1_, c2 = q[kq], q[kq + 1], q[kq + 2]
         v0, v1, v2 = u[kq], u[kq + 1], u[kq + 2]
-        cols = (kq, kq + 1, kq + 2, -1)
+        cols = (int(kq), int(kq + 1), int(kq + 2), int(-1))
         cx = cols
         cy = cols
         for j in range(nbn + 1):
@@ -475,13 +479,13 @@ def kinematics(q, u, pitch,
             brel[2] = -(A[0, 0, j] * v0 * v0 + A[1, 1, j] * v1 * v1 + A[2, 2, j] * v2 * v2
                         + 2.0 * (A[0, 1, j] * v0 * v1 + A[0, 2, j] * v0 * v2 + A[1, 2, j] * v1 * v2))
             ipt = b0 + kb * (nbn + 1) + j
-            _point(fj, ipt, d, dd, cols, 3, vrel, brel, O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, 13)
+            _point(fj, ipt, d, dd, cols, int(3), vrel, brel, O, R, Jv, Jw, V, W, AB, WB, P_pos, P_Jv, P_vel, P_ab, int(13))
             for m in range(3):
                 sx[m] = doop[kb, m, j] * q[kq + m]
                 sx[3 + m] = doop[kb, m, j]
                 sy[m] = dip[kb, m, j] * q[kq + m]
                 sy[3 + m] = dip[kb, m, j]
-            _node_rotation(fj, ipt, sx, sy, cx, cy, 3, R, Jw, W, P_R, P_Jw, P_w, Rtmp, Rtmp2, 13, u)
+            _node_rotation(fj, ipt, sx, sy, cx, cy, int(3), R, Jw, W, P_R, P_Jw, P_w, Rtmp, Rtmp2, int(13), u)
         brel[2] = 0.0
         d[0] = 0.0
         d[1] = 0.0

@@ -14,6 +14,7 @@ products are plain left-to-right sums where numpy's BLAS fused multiply-adds (ch
 few ulp: tests/unit/structure/test_structure_elastic_record.py). Small helpers are inlined
 (numba IR): no per-call reference counting of their array arguments. Cache note: the inlined
 elastic_dynamics helpers are compiled into this file's cache: edit this file when they change.
+(ensure_kinematics inlines the kinematics helpers by LLVM since issue 19.)
 """
 
 from __future__ import annotations

@@ -14,6 +14,7 @@ cost of 25-43 numba arguments and the Python glue between the calls.
 Cache note: numba keys a cached kernel on the hash of its own file, so a change of a callee in
 elastic_kinematics / elastic_dynamics (inlined or not) needs an edit here too (touching the file
 is not enough); the same holds for elastic_record, which calls ensure_kinematics.
+(elastic_kinematics' helpers are inlined by LLVM, not in numba IR, since issue 19.)
 
 No runtime: the kernels allocate nothing (scratch is carved from the work buffer, the view
 helpers are inlined) and are compiled with ``_nrt=False``, so no reference counting of the array
