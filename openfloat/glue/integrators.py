@@ -58,7 +58,18 @@ class GeneralizedAlpha:
     * Jacobian: finite differences, reused for ``jacobian_refresh`` steps; refreshed early when the
       iteration contracts slower than ``rate_refresh``, and refreshed and retried once when it does
       not converge in ``max_iter`` iterations or diverges (rho > 2; a weighted max norm can grow for
-      an iteration or two while the error moves between components, so rho in [1, 2] is tolerated).
+      an iteration or two while the error moves between components, so rho in [1, 2] is tolerated);
+    * Jacobians that follow the rotor (``azimuth_index``: the rotor azimuth state, ``azimuth_sectors`` N):
+      a spinning rotor's Jacobian depends on its azimuth (on the flagship the contraction rate grows
+      from 0.011 to 0.056 and the iterations per step from 2.3 to 3.5 as the rotor turns 0-30 deg to
+      120-180 deg away from the factorization's azimuth; docs/developer/integrators.md). From the
+      first early refresh on (a Jacobian gone stale by its contraction rate, not by its age), one
+      factorization is kept per azimuth sector of 360/N deg, made when the rotor first enters the
+      sector and reused whenever it comes back; the refresh rules above apply to each sector's own
+      factorization (its age counts the steps that used it). A run whose Jacobian only ever ages out
+      (the IEA-15 semi: its iterations are set by the predictor, not by the Jacobian) and a rotor that
+      stays in one sector (parked, idling slowly) are integrated bit for bit as without sectors.
+      The converged step is the same to the Newton tolerance either way; only the work changes.
     """
 
     name = "generalized_alpha"
@@ -81,6 +92,7 @@ class GeneralizedAlpha:
         self.azimuth_index = azimuth_index if int(azimuth_sectors) > 0 else None
         self.azimuth_sectors = int(azimuth_sectors)
         self._sector = None     # azimuth sector of the active factorization
+        self._by_sector = False  # sectors in use: from the first early (contraction-rate) refresh on
         self._sectors = {}      # the other sectors' (factorization, age, stale)
         self._lu = None
         self._dt = None
@@ -167,7 +179,7 @@ class GeneralizedAlpha:
         self._sector = k
 
     def step(self, f: Rhs, t: float, y: np.ndarray, dt: float, ydot_committed: np.ndarray):
-        if self.azimuth_index is not None:
+        if self._by_sector:
             self._enter_sector(y)
         if self._lu is None or self._dt != dt or self._age >= self.refresh or self._stale:
             self._factor(f, t, y, dt)
@@ -186,6 +198,8 @@ class GeneralizedAlpha:
         if not converged:
             self.unconverged_steps += 1
         self._stale = rate > self.rate_refresh
+        if self._stale and self.azimuth_index is not None:
+            self._by_sector = True
         g = yd0 + self.am * (yd1 - yd0)
         self._g = [self._g[-1], g] if self._g else [g]
         self.ydot = yd1

@@ -5,8 +5,8 @@ The flagship (NREL 5-MW on the WindStar TLP, turbulent wind and waves, 60 s) and
 deck (ROSCO, 60 s at dt 0.025 s) are run with one Jacobian for all azimuths (``jacobian_azimuth_sectors: 0``,
 the integrator before the sectors) and with the default: the mean and standard deviation of every channel
 that varies stay within 1e-3 of its standard deviation (measured: <= 1.2e-4 flagship, <= 3.5e-4 TLP, both on
-the small sway/yaw motions) and the rhs evaluations per step fall (measured: 5.48 -> 4.63 flagship, 5.74 ->
-4.95 TLP).
+the small sway/yaw motions) and the rhs evaluations per step fall (measured: 5.48 -> 4.68 flagship, 5.74 ->
+4.91 TLP).
 """
 
 import numpy as np
