@@ -306,11 +306,19 @@ class AeroWork:
         self.ws = BemWorkspace.for_model(p.setup.model)
         nb, nn = p.n_blades, p.n_nodes
         self.line = np.zeros((nb, nn, 3))
-        self.mean = np.zeros(6)
+        self.mean = np.zeros(9)         # rotor_inflow: mean wind, mean velocity, their difference
+        self.v_disk = self.mean[6:9]    # bem_rotor's rotor-averaged relative inflow (a view)
         self.alpha_new = np.zeros((nb, nn))
         self.U_new = np.zeros((nb, nn))
         self.ua_wk = np.zeros((5, 4))
         self.ua_eval = np.zeros((nb, nn, UA_NX))   # B-L states + evaluation step (calc_output)
+        self.ua_eval_step = self.ua_eval[..., K_STEP]
+        self.ua_on = p.ua_mode != UA_NONE            # per-deck switches of calc_output
+        self.ua_stateful = is_stateful(p.ua_mode)
+        self.ua_discrete = p.ua_mode == UA_BL
+        self.hub_src = (None, None, None)            # hub arrays behind hub_views (_hub_views)
+        self.hub_views = None
+        self.omega = 0.0                # rotor speed of the last calc_output [rad/s]
         self.mapped = False
         self.jmap = self.wmap = None    # (2, nb, nn): (j0, j1) and (w0, w1) of blade_node_map
         self.blade_loads = None
@@ -318,7 +326,6 @@ class AeroWork:
         self.tower_line = np.array([0.0, 0.0, 1.0, 0.0])   # unit tower axis, elevation of node 0
         self.tower_nodes = None         # (3, nt): diameter, Cd, integration weight
         self.bem_args = None            # argument groups of bem_rotor bound once (_map)
-        self.rotor = np.zeros(6)        # thrust, torque, power, omega, U, _
         self.pitch_check = None
         self.y: dict = {}
 
@@ -441,6 +448,15 @@ class AeroModule(Module):
                           f"initial blade pitch, or wire a servo module)", stacklevel=2)
 
     # ---- verbs ----------------------------------------------------------------------------------
+    def _hub_views(self, hub, w):
+        """(shaft axis, hub angular velocity, apex position) views of the hub mesh, made again only
+        when the glue hands over other arrays (the views cost more than the arithmetic on them)."""
+        if hub.orientation is not w.hub_src[0] or hub.angular_velocity is not w.hub_src[1] \
+                or hub.position is not w.hub_src[2]:
+            w.hub_src = (hub.orientation, hub.angular_velocity, hub.position)
+            w.hub_views = (hub.orientation[0][:, 0], hub.angular_velocity[0], hub.position[0])
+        return w.hub_views
+
     def calc_output(self, t, u, p, x, w):
         if not w.mapped:
             self._map(u, p, w)
@@ -449,51 +465,46 @@ class AeroModule(Module):
         pitch = u.get("blade_pitch")
         if pitch is None or np.size(pitch) != p.n_blades:
             pitch = p.pitch_default
-        shaft = hub.orientation[0][:, 0]
+        shaft, hub_omega, apex = self._hub_views(hub, w)
         wind_b = u.get("wind_blades")
         if wind_b is None or wind_b.shape[0] != bl.n_nodes:
             raise DeckError("aero needs the wind at the blade nodes: add an inflow section", key="inflow",
                             expected="inflow: {model: steady, ...}")
         tower = u["tower"]
+        # w.mean (9,): mean wind, mean velocity and their difference (the disk inflow w.v_disk)
         rotor_inflow(bl.position, bl.velocity, bl.angular_velocity, bl.orientation, wind_b, w.jmap, w.wmap,
                      p.blade_geo, pitch, shaft, tower.position, w.tower_line, p.tower_table, p.tower_model,
                      w.line, ws.pos, ws.frames, ws.vel, ws.wind, ws.theta, w.mean)
         if w.pitch_check is None:
             self._check_pitch(u, p, w, pitch)
-        omega = float(hub.angular_velocity[0] @ shaft)
-        v_disk = w.mean[:3] - w.mean[3:]
+        omega = float(hub_omega @ shaft)
         xd = x.xd
         # state-free models (B-L steady state) apply from the start; the others once their states exist
-        use_ua = p.ua_mode != UA_NONE and (xd.ready or not is_stateful(p.ua_mode))
-        if use_ua:
+        if w.ua_on and (xd.ready or not w.ua_stateful):
+            opts = p.opts
             if t - xd.t_now > 1e-9:
                 a_prev, dt_ua = xd.alpha_now, t - xd.t_now
             else:
                 a_prev, dt_ua = xd.alpha_prev, (t - xd.t_prev if xd.t_now > xd.t_prev else 0.0)
         else:
+            opts = p.opts_static
             a_prev, dt_ua = xd.alpha_now, 0.0
         ua_x = xd.ua
-        if p.ua_mode == UA_BL:
+        if w.ua_discrete:
             # discrete B-L: outputs = one recursion step from the states' time to t (0: stored outputs)
-            np.copyto(w.ua_eval, xd.ua)
-            s_ua = t - xd.ua[0, 0, K_TIME]
-            w.ua_eval[..., K_STEP] = s_ua if s_ua > 1e-9 else 0.0
+            np.copyto(w.ua_eval, ua_x)
+            s_ua = t - ua_x[0, 0, K_TIME]
+            w.ua_eval_step[...] = s_ua if s_ua > 1e-9 else 0.0
             ua_x = w.ua_eval
         nodes, rotor, polars, outs = w.bem_args
-        _bem.bem_rotor(*nodes, hub.position[0], shaft, omega, v_disk, *rotor, p.opts if use_ua else p.opts_static,
-                       *polars, ua_x, a_prev, dt_ua, ws.phi_guess, xd.vind, *outs)
+        _bem.bem_rotor(*nodes, apex, shaft, omega, w.v_disk, *rotor, opts, *polars, ua_x, a_prev, dt_ua,
+                       ws.phi_guess, xd.vind, *outs)
         bload, tload = w.blade_loads, w.tower_loads
         wt = u.get("wind_tower") if p.tower_drag else tower.velocity
         rotor_loads(ws.force, ws.dr, ws.pos, w.line, w.jmap, w.wmap, bl.position, tower.position, tower.velocity,
                     tower.orientation, wt, w.tower_nodes, p.rho, p.tower_drag, bload.position, bload.force,
                     bload.moment, tload.position, tload.force)
-        r = ws.rotor
-        U = float(w.mean[:3] @ shaft)
-        w.rotor[0] = r[_bem.R_THRUST]
-        w.rotor[1] = r[_bem.R_TORQUE]
-        w.rotor[2] = r[_bem.R_POWER]
-        w.rotor[3] = omega
-        w.rotor[4] = U
+        w.omega = omega
         return w.y
 
     def update_states(self, t, dt, u_of_t, p, x, w):
@@ -570,8 +581,9 @@ class AeroModule(Module):
         return list(ROTOR_CHANNELS) + list(p.node_channel_specs)
 
     def record(self, t, u, y, p, x, w, out):
-        T, Q, P, omega, _ = w.rotor[:5]
         hub, bl, ws = u["hub"], w.blade_loads, w.ws
+        r, omega = ws.rotor, w.omega          # of the last calc_output
+        T, Q, P = r[_bem.R_THRUST], r[_bem.R_TORQUE], r[_bem.R_POWER]
         # RtFld*, RtArea, RtSpeed into out[7:16]; AeroDyn's normalisation: U = V_dot_x (disk-averaged
         # disturbed inflow minus blade-node velocity, along the shaft), A = RtArea = pi rmax^2
         U = rotor_outputs(hub.position[0], hub.orientation[0], omega, bl.position, bl.force, bl.moment, ws.pos,

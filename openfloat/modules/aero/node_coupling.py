@@ -75,9 +75,10 @@ def rotor_inflow(s_pos, s_vel, s_omega, s_ori, s_wind, jmap, wmap, blade_geo, pi
     BlSwpAC e_t from the structural line moves rigidly with the section: v = v_line + omega x o
     (omega interpolated); e_r = interpolated column 2 of the orientation, e_n = shaft made normal
     to e_r, e_t = e_n x e_r. pitch (nb,) [rad]; shaft (3,) unit; t_pos (nt, 3) tower nodes (the
-    tower base is t_pos[0] - z0 axis). Outputs (nb, nn, ...) and out_mean (6,): mean undisturbed
-    wind (0:3) and mean structural velocity (3:6) over the nodes; out_wind includes the dam
-    (tower_model TWR_*; none: undisturbed).
+    tower base is t_pos[0] - z0 axis). Outputs (nb, nn, ...) and out_mean (6,) or (9,): mean
+    undisturbed wind (0:3) and mean structural velocity (3:6) over the nodes, with 9 also their
+    difference (6:9, bem_rotor's v_disk); out_wind includes the dam (tower_model TWR_*; none:
+    undisturbed).
     """
     nb = jmap.shape[1]
     nn = jmap.shape[2]
@@ -154,6 +155,9 @@ def rotor_inflow(s_pos, s_vel, s_omega, s_ori, s_wind, jmap, wmap, blade_geo, pi
             out_wind[b, i, 2] = w2
     for k in range(6):
         out_mean[k] /= nb * nn
+    if out_mean.shape[0] >= 9:
+        for k in range(3):
+            out_mean[6 + k] = out_mean[k] - out_mean[3 + k]
 
 
 @numba.njit(cache=True, _nrt=False)
