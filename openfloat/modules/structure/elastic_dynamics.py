@@ -31,6 +31,9 @@ import numpy as np
 # 138; Cm, ThB: 3 x n each).
 _BODY_FIXED = 27
 _GROUP_FIXED = 138
+# The helpers other kernels call (_add_point_mass, _bodies_and_springs, point_accelerations,
+# cut_loads) are inlined by LLVM (forceinline, no runtime): typed once, not at each call site
+# as numba-IR inlining did (compile time, issue 19); same operations, identical results.
 
 
 @numba.njit(cache=True, inline="always")
@@ -39,7 +42,7 @@ def dyn_work_size(n):
     return 12 * n + _BODY_FIXED + _GROUP_FIXED
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, _nrt=False, forceinline=True)
 def _add_point_mass(ip, m, gravity, act, nact, P_Jv, P_ab, M_out, f_out):
     """Kane terms of one mass point: M += m Jv^T Jv (upper triangle), f += Jv^T (-m (a_bias + g e_z))."""
     if m == 0.0:
@@ -109,7 +112,7 @@ def add_frame_load(fr, ip, force, moment, P_Jv, Jw, f_out):
                      + Jw[fr, 0, a] * moment[0] + Jw[fr, 1, a] * moment[1] + Jw[fr, 2, a] * moment[2])
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, _nrt=False, forceinline=True)
 def point_accelerations(P_Jv, P_ab, act, nact, vdot, out):
     """a_i = Jv_i vdot + a_b,i for every point (the three components summed side by side: three
     independent dependency chains, each in the order of the active columns)."""
@@ -124,7 +127,7 @@ def point_accelerations(P_Jv, P_ab, act, nact, vdot, out):
         out[ip, 0], out[ip, 1], out[ip, 2] = s0, s1, s2
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, _nrt=False, forceinline=True)
 def cut_loads(first, last, point, masses, P_pos, P_acc, ext_force, ext_moment, gravity, out):
     """Loads transmitted across a cut onto the part holding the points first..last-1:
     F = sum (F_ext + m g - m a), M = sum (r - point) x (F_ext + m g - m a) + M_ext (inertial
@@ -317,7 +320,7 @@ def assemble_composite(q, u, gravity, masses, act, nact, P_pos, P_Jv, P_ab, O, J
                         i_geaz, K, C, q0, M_out, f_out, work)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, _nrt=False, forceinline=True)
 def _bodies_and_springs(q, u, body_frame, body_inertia, body_axis_scale, R, Jw, W, WB, gen_axis_n, gear_ratio,
                         i_geaz, K, C, q0, M_out, f_out, work):
     n = q.shape[0]

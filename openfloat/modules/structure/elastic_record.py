@@ -11,10 +11,12 @@ from the kinematics workspace, in one numba call on the packed buffers (ElasticT
 
 Same terms in the same order as the former numpy implementation; the 3-term dot and matrix-vector
 products are plain left-to-right sums where numpy's BLAS fused multiply-adds (channels equal to a
-few ulp: tests/unit/structure/test_structure_elastic_record.py). Small helpers are inlined
-(numba IR): no per-call reference counting of their array arguments. Cache note: the inlined
-elastic_dynamics helpers are compiled into this file's cache: edit this file when they change.
-(ensure_kinematics inlines the kinematics helpers by LLVM since issue 19.)
+few ulp: tests/unit/structure/test_structure_elastic_record.py). Small helpers are inlined by
+LLVM (``forceinline``, compiled without numba's runtime): no per-call reference counting of their
+array arguments, and typed once instead of at each of their ~40 call sites as numba-IR inlining
+did (issue 19); integer constants are passed as int(...) (no Literal[int] specialisations).
+Cache note: the inlined elastic_dynamics helpers are compiled into this file's cache: edit this
+file when they change.
 """
 
 from __future__ import annotations
@@ -42,13 +44,13 @@ N_BASE = 41                   # channels before the ElastoDyn load channels (ela
 _NAC, _HUB, _NBODY_ROTOR = 1, 3, 4   # body indices (build_params: platform, nacelle, generator, hub)
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, _nrt=False, forceinline=True)
 def _dot_col(R, fr, col, a):
     """R[fr][:, col] . a (3-vectors)."""
     return R[fr, 0, col] * a[0] + R[fr, 1, col] * a[1] + R[fr, 2, col] * a[2]
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, _nrt=False, forceinline=True)
 def body_torques(first, last, body_frame, body_inertia, shaft_axis_n, gear_ratio, gen_speed, R, Jw, W, WB, vd,
                  work, out):
     """out = sum over the rigid bodies first..last-1 (indices in body_frame: 1 nacelle, 2 generator,
@@ -165,34 +167,34 @@ def record_channels(x, pitch, fb, ib, wb, gages, gage_l, sw, out):
     for i in range(3):
         pt[i] = O[ek.F_P, i] + (R[ek.F_P, i, 0] * tbase[0] + R[ek.F_P, i, 1] * tbase[1] + R[ek.F_P, i, 2] * tbase[2])
     ed.cut_loads(t0, npt, pt, masses, P_pos, P_acc, eF, eM, g, cut)
-    body_torques(_NAC, _NBODY_ROTOR, body_frame, body_inertia, shaft, gear, gen_speed, R, Jw, W, WB, vd,
+    body_torques(int(_NAC), int(_NBODY_ROTOR), body_frame, body_inertia, shaft, gear, gen_speed, R, Jw, W, WB, vd,
                  work, bt)
     for i in range(3):
         cut[3 + i] += bt[i]
         sw[12 + i] = bt[i]
     for i in range(3):
-        out[18 + i] = _dot_col(R, ek.F_P, i, cut[:3]) / 1e3
+        out[18 + i] = _dot_col(R, int(ek.F_P), i, cut[:3]) / 1e3
     for i in range(3):
-        out[21 + i] = _dot_col(R, ek.F_P, i, cut[3:]) / 1e3
+        out[21 + i] = _dot_col(R, int(ek.F_P), i, cut[3:]) / 1e3
     # tower top and nacelle IMU
     out[24] = q[ek.I_FA1] * phi_fa[0, nt] + q[ek.I_FA2] * phi_fa[1, nt]
     out[25] = q[ek.I_SS1] * phi_ss[0, nt] + q[ek.I_SS2] * phi_ss[1, nt]
-    out[26] = _dot_col(R, ek.F_T, 0, P_acc[top])
-    out[27] = _dot_col(R, ek.F_T, 1, P_acc[top])
-    out[28] = _dot_col(R, ek.F_S, 0, P_acc[ib[IH_IMU]])
+    out[26] = _dot_col(R, int(ek.F_T), int(0), P_acc[top])
+    out[27] = _dot_col(R, int(ek.F_T), int(1), P_acc[top])
+    out[28] = _dot_col(R, int(ek.F_S), int(0), P_acc[ib[IH_IMU]])
     # blade 1 root (coned root frame) and tip deflection
     fc = ek.F_C0
     hub_rad = sc[S_HUB_RAD]
     for i in range(3):
         pt[i] = O[fc, i] + R[fc, i, 2] * hub_rad
     ed.cut_loads(b0, b0 + nbn + 1, pt, masses, P_pos, P_acc, eF, eM, g, cut)
-    out[29] = _dot_col(R, fc, 0, cut[3:]) / 1e3
-    out[30] = _dot_col(R, fc, 1, cut[3:]) / 1e3
+    out[29] = _dot_col(R, fc, int(0), cut[3:]) / 1e3
+    out[30] = _dot_col(R, fc, int(1), cut[3:]) / 1e3
     for i in range(3):
         pt[i] = P_pos[b0 + nbn, i] - O[fc, i]
-    oop = _dot_col(R, fc, 0, pt)
+    oop = _dot_col(R, fc, int(0), pt)
     out[31] = oop
-    out[32] = _dot_col(R, fc, 1, pt)
+    out[32] = _dot_col(R, fc, int(1), pt)
     out[33] = oop
     # drivetrain
     rot_speed = v[ek.I_GEAZ] + v[ek.I_DRTR]
@@ -206,11 +208,11 @@ def record_channels(x, pitch, fb, ib, wb, gages, gage_l, sw, out):
         tot[i] = cut[3 + i]
         sw[i] = cut[i]
     ed.cut_loads(b0, npt, P_pos[apex], masses, P_pos, P_acc, eF, eM, g, cut)
-    body_torques(_HUB, _NBODY_ROTOR, body_frame, body_inertia, shaft, gear, gen_speed, R, Jw, W, WB, vd,
+    body_torques(int(_HUB), int(_NBODY_ROTOR), body_frame, body_inertia, shaft, gear, gen_speed, R, Jw, W, WB, vd,
                  work, bt)
     for i in range(3):
         tot[i] += cut[3 + i] + bt[i]
-    out[38] = _dot_col(R, ek.F_S, 0, tot) / 1e3
+    out[38] = _dot_col(R, int(ek.F_S), int(0), tot) / 1e3
     out[39] = q[ek.I_FA1] + q[ek.I_FA2]
     out[40] = q[ek.I_SS1] + q[ek.I_SS2]
     # ---- ElastoDyn load channels (CalcOutput; elastic_channels.load_channels, same order) ----
@@ -218,11 +220,11 @@ def record_channels(x, pitch, fb, ib, wb, gages, gage_l, sw, out):
     for i in range(3):
         sw[i] += cut[i]
     o = N_BASE
-    out[o] = _dot_col(R, ek.F_H, 0, sw) / 1e3
-    out[o + 1] = _dot_col(R, ek.F_H, 1, sw) / 1e3
-    out[o + 2] = _dot_col(R, ek.F_H, 2, sw) / 1e3
-    out[o + 3] = _dot_col(R, ek.F_H, 1, tot) / 1e3
-    out[o + 4] = _dot_col(R, ek.F_H, 2, tot) / 1e3
+    out[o] = _dot_col(R, int(ek.F_H), int(0), sw) / 1e3
+    out[o + 1] = _dot_col(R, int(ek.F_H), int(1), sw) / 1e3
+    out[o + 2] = _dot_col(R, int(ek.F_H), int(2), sw) / 1e3
+    out[o + 3] = _dot_col(R, int(ek.F_H), int(1), tot) / 1e3
+    out[o + 4] = _dot_col(R, int(ek.F_H), int(2), tot) / 1e3
     out[o + 5] = out[o + 3] + gage_l * out[o + 2]          # LSSGagMya = LSSTipMya + ShftGagL LSShftFza
     out[o + 6] = out[o + 4] - gage_l * out[o + 1]          # LSSGagMza = LSSTipMza - ShftGagL LSShftFya
     # yaw bearing (FrcONcRt, MomBNcRt): nacelle, generator, rotor and the nacelle loads, about the
@@ -232,8 +234,8 @@ def record_channels(x, pitch, fb, ib, wb, gages, gage_l, sw, out):
         sw[3 + i] = cut[i] + ln_f[i]
         sw[6 + i] = cut[3 + i] + ln_m[i] + sw[12 + i]
     for i in range(3):
-        out[o + 7 + i] = _dot_col(R, ek.F_T, i, sw[3:6]) / 1e3
-        out[o + 10 + i] = _dot_col(R, ek.F_T, i, sw[6:9]) / 1e3
+        out[o + 7 + i] = _dot_col(R, int(ek.F_T), i, sw[3:6]) / 1e3
+        out[o + 10 + i] = _dot_col(R, int(ek.F_T), i, sw[6:9]) / 1e3
     # nacelle angular acceleration (AngAccER) along the shaft axes xs, ys, zs [deg/s^2]
     for i in range(3):
         s = WB[ek.F_N, i]
@@ -241,7 +243,7 @@ def record_channels(x, pitch, fb, ib, wb, gages, gage_l, sw, out):
             s += Jw[ek.F_N, i, k] * vd[k]
         sw[9 + i] = s
     for i in range(3):
-        out[o + 13 + i] = _dot_col(R, ek.F_S, i, sw[9:12]) * _DEG
+        out[o + 13 + i] = _dot_col(R, int(ek.F_S), i, sw[9:12]) * _DEG
     out[o + 16] = 0.0                                      # TTDspTwst: no tower torsion (ElastoDyn: 0)
     # blade roots (FrcS0B, MomH0B) about the root point, coned c and pitched b frames
     c0 = o + 17
@@ -253,16 +255,16 @@ def record_channels(x, pitch, fb, ib, wb, gages, gage_l, sw, out):
         c = c0 + 9 * kb
         for i in range(3):
             out[c + i] = _dot_col(R, fc, i, cut[:3]) / 1e3
-        out[c + 3] = _dot_col(R, fj, 0, cut[:3]) / 1e3
-        out[c + 4] = _dot_col(R, fj, 1, cut[:3]) / 1e3
-        out[c + 5] = _dot_col(R, fj, 0, cut[3:]) / 1e3
-        out[c + 6] = _dot_col(R, fj, 1, cut[3:]) / 1e3
-        out[c + 7] = _dot_col(R, fc, 2, cut[3:]) / 1e3
+        out[c + 3] = _dot_col(R, fj, int(0), cut[:3]) / 1e3
+        out[c + 4] = _dot_col(R, fj, int(1), cut[:3]) / 1e3
+        out[c + 5] = _dot_col(R, fj, int(0), cut[3:]) / 1e3
+        out[c + 6] = _dot_col(R, fj, int(1), cut[3:]) / 1e3
+        out[c + 7] = _dot_col(R, fc, int(2), cut[3:]) / 1e3
         out[c + 8] = 0.0                                   # TwstDefl: no blade torsion (ElastoDyn: 0)
         if kb > 0:
             cm = c0 + 9 * nb + 2 * (kb - 1)
-            out[cm] = _dot_col(R, fc, 0, cut[3:]) / 1e3
-            out[cm + 1] = _dot_col(R, fc, 1, cut[3:]) / 1e3
+            out[cm] = _dot_col(R, fc, int(0), cut[3:]) / 1e3
+            out[cm + 1] = _dot_col(R, fc, int(1), cut[3:]) / 1e3
     # blade strain gages: loads of the nodes beyond the gage node and of half its element (force
     # arm dr/4 along the blade axis), about the gage node, in its local structural frame n
     P_R = _v3(wb, wo[_PR], npt, 3, 3)
@@ -293,11 +295,11 @@ def record_channels(x, pitch, fb, ib, wb, gages, gage_l, sw, out):
     # nacelle IMU acceleration along ys, zs; blades 2..N tip deflections in their coned frames
     c = c0 + 3 * gages.shape[0]
     imu = ib[IH_IMU]
-    out[c] = _dot_col(R, ek.F_S, 1, P_acc[imu])
-    out[c + 1] = _dot_col(R, ek.F_S, 2, P_acc[imu])
+    out[c] = _dot_col(R, int(ek.F_S), int(1), P_acc[imu])
+    out[c + 1] = _dot_col(R, int(ek.F_S), int(2), P_acc[imu])
     for kb in range(1, nb):
         fc, s0 = ek.F_C0 + kb, b0 + kb * (nbn + 1)
         for i in range(3):
             pt[i] = P_pos[s0 + nbn, i] - O[fc, i]
-        out[c + 2 * kb] = _dot_col(R, fc, 0, pt)
-        out[c + 2 * kb + 1] = _dot_col(R, fc, 1, pt)
+        out[c + 2 * kb] = _dot_col(R, fc, int(0), pt)
+        out[c + 2 * kb + 1] = _dot_col(R, fc, int(1), pt)

@@ -209,15 +209,15 @@ def fill_meshes(fb, ib, wb):
             for k in range(3):
                 mR_[j, i, k] = P_R[ip, i, k]
     mp, mR, mv, mw, ma, mal = _mesh(wb, ib, _MP, 1)
-    ed.fill_frame_node(ek.F_P, 0, O, R, W, Jw, WB, P_pos, P_vel, P_acc, vd, mp, mR, mv, mw, ma, mal)
+    ed.fill_frame_node(int(ek.F_P), int(0), O, R, W, Jw, WB, P_pos, P_vel, P_acc, vd, mp, mR, mv, mw, ma, mal)
     for i in range(3):
         mp[0, i] = O[ek.F_P, i]
         mv[0, i] = V[ek.F_P, i]
         ma[0, i] = vd[i]
     mp, mR, mv, mw, ma, mal = _mesh(wb, ib, _MH, 1)
-    ed.fill_frame_node(ek.F_H, ib[IH_APEX], O, R, W, Jw, WB, P_pos, P_vel, P_acc, vd, mp, mR, mv, mw, ma, mal)
+    ed.fill_frame_node(int(ek.F_H), ib[IH_APEX], O, R, W, Jw, WB, P_pos, P_vel, P_acc, vd, mp, mR, mv, mw, ma, mal)
     mp, mR, mv, mw, ma, mal = _mesh(wb, ib, _MN, 1)
-    ed.fill_frame_node(ek.F_N, ib[IH_TOP], O, R, W, Jw, WB, P_pos, P_vel, P_acc, vd, mp, mR, mv, mw, ma, mal)
+    ed.fill_frame_node(int(ek.F_N), ib[IH_TOP], O, R, W, Jw, WB, P_pos, P_vel, P_acc, vd, mp, mR, mv, mw, ma, mal)
 
 
 @numba.njit(cache=True, _nrt=False)
@@ -264,8 +264,8 @@ def dynamics(x, pitch, fb, ib, wb, gen_torque, brake_torque, yaw_moment, rotor_l
     nmb = nb * (nbn + 1)
     ed.add_point_loads(ib[IH_BLADE0], _v2(wb, _wo(ib, _LB), nmb, 3), _v2(wb, _wo(ib, _LB + 1), nmb, 3),
                        P_Jv, P_Jw, act, nact, True, f)
-    ed.add_frame_load(ek.F_H, ib[IH_APEX], _v1(wb, _wo(ib, _LH), 3), _v1(wb, _wo(ib, _LH + 1), 3), P_Jv, Jw, f)
-    ed.add_frame_load(ek.F_N, ib[IH_TOP], _v1(wb, _wo(ib, _LN), 3), _v1(wb, _wo(ib, _LN + 1), 3), P_Jv, Jw, f)
+    ed.add_frame_load(int(ek.F_H), ib[IH_APEX], _v1(wb, _wo(ib, _LH), 3), _v1(wb, _wo(ib, _LH + 1), 3), P_Jv, Jw, f)
+    ed.add_frame_load(int(ek.F_N), ib[IH_TOP], _v1(wb, _wo(ib, _LN), 3), _v1(wb, _wo(ib, _LN + 1), 3), P_Jv, Jw, f)
     gen_speed = v[ek.I_GEAZ]
     brake = brake_torque[0]
     f[ek.I_GEAZ] -= gear * (gen_torque[0] + brake * np.tanh(gen_speed * gear / 1e-2))
