@@ -313,6 +313,9 @@ class AeroWork:
         self.ua_wk = np.zeros((5, 4))
         self.ua_eval = np.zeros((nb, nn, UA_NX))   # B-L states + evaluation step (calc_output)
         self.ua_eval_step = self.ua_eval[..., K_STEP]
+        # the state array copied into ua_eval (None: copy again). The states change only in
+        # update_states / on_step_committed, which reset it, or by being replaced (checkpoint restore)
+        self.ua_eval_of = None
         self.ua_on = p.ua_mode != UA_NONE            # per-deck switches of calc_output
         self.ua_stateful = is_stateful(p.ua_mode)
         self.ua_discrete = p.ua_mode == UA_BL
@@ -477,7 +480,11 @@ class AeroModule(Module):
                      w.line, ws.pos, ws.frames, ws.vel, ws.wind, ws.theta, w.mean)
         if w.pitch_check is None:
             self._check_pitch(u, p, w, pitch)
-        omega = float(hub_omega @ shaft)
+        # rotor speed = hub angular velocity . shaft, summed left to right like numpy's 3-vector dot
+        # (the same float64 result without its call, about 0.6 us)
+        o0, o1, o2 = hub_omega.tolist()
+        s0, s1, s2 = shaft.tolist()
+        omega = o0 * s0 + o1 * s1 + o2 * s2
         xd = x.xd
         # state-free models (B-L steady state) apply from the start; the others once their states exist
         if w.ua_on and (xd.ready or not w.ua_stateful):
@@ -492,7 +499,9 @@ class AeroModule(Module):
         ua_x = xd.ua
         if w.ua_discrete:
             # discrete B-L: outputs = one recursion step from the states' time to t (0: stored outputs)
-            np.copyto(w.ua_eval, ua_x)
+            if w.ua_eval_of is not ua_x:
+                np.copyto(w.ua_eval, ua_x)
+                w.ua_eval_of = ua_x
             s_ua = t - ua_x[0, 0, K_TIME]
             w.ua_eval_step[...] = s_ua if s_ua > 1e-9 else 0.0
             ua_x = w.ua_eval
@@ -526,6 +535,7 @@ class AeroModule(Module):
                             ws.af_idx, xd.re_now, pp.alpha, pp.cl, pp.cd, pp.cm, pp.sep, pp.tab_off, pp.af_off,
                             pp.logre, pp.ua, w.ua_wk)
                 xd.ua[..., K_TIME] = xd.t_now
+                w.ua_eval_of = None
             return x
         h = xd.t_now - xd.t_prev
         f = dt / h if h > 0 else 0.0
@@ -540,6 +550,7 @@ class AeroModule(Module):
         ua_step_all(p.ua_mode, dt, xd.ua, xd.alpha_now, w.alpha_new, xd.U_now, w.U_new, ws.chord, ws.af_idx,
                     xd.re_now, pp.alpha, pp.cl, pp.cd, pp.cm, pp.sep, pp.tab_off, pp.af_off, pp.logre, pp.ua,
                     w.ua_wk)
+        w.ua_eval_of = None
         return x
 
     def on_step_committed(self, t, u, y, p, x, w):
@@ -573,6 +584,7 @@ class AeroModule(Module):
                 ua_init_all(p.ua_mode, xd.ua, xd.alpha_now, xd.U_now, ws.chord, ws.af_idx, xd.re_now, pp.alpha,
                             pp.cl, pp.cd, pp.cm, pp.sep, pp.tab_off, pp.af_off, pp.logre, pp.ua)
                 xd.ua[..., K_TIME] = t
+                w.ua_eval_of = None
             xd.ready = True
         return x
 

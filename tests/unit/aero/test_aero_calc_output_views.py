@@ -1,8 +1,12 @@
 """The per-call shortcuts of AeroModule.calc_output: the disk inflow v_disk that rotor_inflow writes
 into out_mean[6:9] (mean wind minus mean structural velocity, the same float subtraction as numpy's),
-and the hub views that are made once and made again when the glue hands over other arrays."""
+the hub views that are made once and made again when the glue hands over other arrays, and the
+copy of the B-L states made once per state change (against a fresh copy at every call)."""
+
+import sys
 
 import numpy as np
+import pytest
 
 from openfloat.core.mesh import MotionMesh
 from openfloat.modules.aero.module import AeroModule
@@ -64,3 +68,40 @@ def test_hub_views_follow_the_hub_arrays():
     shaft2, omega2, _ = AeroModule._hub_views(None, hub, w)
     assert np.array_equal(shaft2, [1.0, 0.0, 0.0]) and float(omega2 @ shaft2) == 0.0
     assert np.array_equal(omega2, [0.0, 0.0, 2.0])
+
+
+def test_bl_state_copy_follows_the_states(tmp_path, monkeypatch):
+    """calc_output copies the B-L states for its evaluation step once per state change: after
+    update_states and at any call, the loads equal those from a fresh copy, bit for bit."""
+    h = pytest.importorskip("test_aero_module_harness")
+    if not h.rosco_data.rosco_available():
+        pytest.skip("rosco package not installed: the NREL 5-MW AeroDyn files ship with it")
+    from openfloat.glue import registry
+    from openfloat.io.aerodyn import read_aerodyn
+    from openfloat.modules.aero.beddoes_leishman import K_STEP
+
+    monkeypatch.setitem(sys.modules, "h14_aero_harness", h)
+    monkeypatch.setitem(registry.REGISTRY["structure"], "prescribed_rotor", "h14_aero_harness:PrescribedRotor")
+    ad = read_aerodyn(h.rosco_data.nrel5mw_aerodyn_file())
+    radii = (h.HUB_RADIUS + ad.blades[0].span).tolist()
+    sim = h._sim(tmp_path, {"rpm": 12.0, "radii": radii, "pitch": -4.0, "amplitude": 3.0, "period": 2.0},
+                 aero={"unsteady": "bl", "pitch": -4.0}, inflow={"speed": 11.0}, t_max=0.3)
+    sim.run()
+    slot = h._aero_slot(sim)
+    m, p, x, w = slot.module, slot.p, slot.x, slot.w
+    xd = x.xd
+
+    def loads(t, fresh):
+        if fresh:
+            w.ua_eval_of = None
+        m.calc_output(t, slot.u, p, x, w)
+        return w.ws.node.copy(), w.ws.force.copy()
+
+    t1 = xd.t_now + 0.02
+    ua0 = xd.ua.copy()
+    m.update_states(xd.t_now, 0.02, None, p, x, w)          # one B-L step: the states change
+    assert not np.array_equal(ua0, xd.ua)
+    for t in (t1, t1 + 0.01):
+        cached, fresh = loads(t, False), loads(t, True)
+        assert np.array_equal(cached[0], fresh[0]) and np.array_equal(cached[1], fresh[1])
+    assert np.array_equal(np.delete(w.ua_eval, K_STEP, -1), np.delete(xd.ua, K_STEP, -1))
