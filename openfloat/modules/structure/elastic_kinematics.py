@@ -55,6 +55,8 @@ from openfloat.core.frames import rotation_matrix_into as tait_bryan  # R = Rz R
 # per distinct constant (22 of the 6 helpers instead of 6).
 # ``kinematics`` allocates nothing (scratch carved from its work argument, DOF columns as tuples)
 # and is compiled without numba's runtime (``_nrt=False``): no reference counting of the views.
+# ``kinematics`` itself is forceinline as well (LLVM inlines it into elastic_step.ensure_kinematics,
+# its only caller in the kernels; measured 15 s compile against 16.5-18 s as a separate function).
 
 I_PTFM = 0
 I_FA1, I_FA2, I_SS1, I_SS2 = 6, 7, 8, 9

@@ -108,12 +108,19 @@ def body_torques(first, last, body_frame, body_inertia, shaft_axis_n, gear_ratio
 
 @numba.njit(cache=True)
 def record_channels(x, pitch, fb, ib, wb, gages, gage_l, sw, out):
+    """Kinematics at state x and blade pitch (unless cached) and :func:`fill_channels`."""
+    ensure_kinematics(x, pitch, fb, ib, wb)
+    fill_channels(x, fb, ib, wb, gages, gage_l, sw, out)
+
+
+@numba.njit(cache=True)
+def fill_channels(x, fb, ib, wb, gages, gage_l, sw, out):
     """Fill ``out`` (elastic_channels.channel_specs(N_b, N_gages): the N_BASE channels, then the
-    ElastoDyn load channels) at state x and blade pitch (kinematics unless cached), with the work
+    ElastoDyn load channels) at state x from the current kinematics (elastic_step.ensure_kinematics
+    first; ElasticTurbine.record calls the two kernels), with the work
     vdot and the packed load inputs; refreshes the work point accelerations. ``gages`` (N_g, 5):
     blade, node, cos/sin of the structural twist, element length of each blade strain gage;
     ``gage_l`` ShftGagL [m]; ``sw`` (>= 18,) scratch."""
-    ensure_kinematics(x, pitch, fb, ib, wb)
     n, nt, nb, nbn, npt, nbody = ib[IH_N], ib[IH_NT], ib[IH_NB], ib[IH_NBN], ib[IH_NPT], ib[IH_NBODY]
     t0, b0, top, apex = ib[IH_TOWER0], ib[IH_BLADE0], ib[IH_TOP], ib[IH_APEX]
     nf, nmt, nmb = ek.F_C0 + 2 * nb, nt + 1, nb * (nbn + 1)

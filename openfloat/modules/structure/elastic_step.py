@@ -1,7 +1,7 @@
 """Fused numba kernels of one flexible-structure evaluation on the packed buffers (elastic_pack).
 
 ``motion``   kinematics (skipped when state and pitch equal the cached ones) + motion meshes
-``dynamics`` kinematics (cached) + mass matrix and forces (Kane, beams as composite bodies:
+``dynamics`` kinematics (cached) + ``forces``: mass matrix and forces (Kane, beams as composite bodies:
              elastic_dynamics.assemble_composite, equal to assemble to round-off) +
              node-wise and point loads + generator/brake/yaw drive + rotor lock
 ``qdot``     dq/dt from the speeds (Tait-Bryan rates of the platform)
@@ -15,6 +15,10 @@ Cache note: numba keys a cached kernel on the hash of its own file, so a change 
 elastic_kinematics / elastic_dynamics (inlined or not) needs an edit here too (touching the file
 is not enough); the same holds for elastic_record, which calls ensure_kinematics.
 (elastic_kinematics' helpers are inlined by LLVM, not in numba IR, since issue 19.)
+ElasticTurbine calls ``ensure_kinematics`` and then ``fill_meshes`` / ``forces`` /
+elastic_record.fill_channels, not the ``motion`` / ``dynamics`` / ``record_channels`` wrappers: each
+kernel that calls ensure_kinematics links, optimises and compiles the kinematics again (about 3 s
+of a first run each, issue 19), for one more dispatch (~0.3 us) per call.
 
 No runtime: the kernels allocate nothing (scratch is carved from the work buffer, the view
 helpers are inlined) and are compiled with ``_nrt=False``, so no reference counting of the array
@@ -222,18 +226,26 @@ def fill_meshes(fb, ib, wb):
 
 @numba.njit(cache=True, _nrt=False)
 def motion(x, pitch, fb, ib, wb):
-    """Kinematics (if the state or pitch changed) and the motion meshes."""
+    """Kinematics (if the state or pitch changed) and the motion meshes. (the turbine calls the two
+    kernels itself, see below)."""
     ensure_kinematics(x, pitch, fb, ib, wb)
     fill_meshes(fb, ib, wb)
 
 
 @numba.njit(cache=True, _nrt=False)
 def dynamics(x, pitch, fb, ib, wb, gen_torque, brake_torque, yaw_moment, rotor_locked):
-    """Fill the work M (n, n) and f (n,): Kane's equations (elastic_dynamics.assemble), the loads of
+    """Kinematics (unless cached) and :func:`forces`."""
+    ensure_kinematics(x, pitch, fb, ib, wb)
+    forces(x, fb, ib, wb, gen_torque, brake_torque, yaw_moment, rotor_locked)
+
+
+@numba.njit(cache=True, _nrt=False)
+def forces(x, fb, ib, wb, gen_torque, brake_torque, yaw_moment, rotor_locked):
+    """Fill the work M (n, n) and f (n,) from the current kinematics (:func:`ensure_kinematics` first):
+    Kane's equations (elastic_dynamics.assemble), the loads of
     the packed load inputs, generator torque and HSS brake (regularised by tanh over 0.01 rad/s of
     generator speed), yaw moment, and the rotor lock (row of the generator azimuth replaced by
     a first-order decay of its speed over LOCK_TIME)."""
-    ensure_kinematics(x, pitch, fb, ib, wb)
     n, nt, nb, nbn, npt, nbody = ib[IH_N], ib[IH_NT], ib[IH_NB], ib[IH_NBN], ib[IH_NPT], ib[IH_NBODY]
     nf = ek.F_C0 + 2 * nb
     sc = _v1(fb, _fo(ib, _SCAL), 5)

@@ -194,7 +194,8 @@ class ElasticTurbine(StructuralModule):
         pitch = u.get("blade_pitch") if u else None
         if vdot is not None:
             w.vdot[:] = vdot
-        es.motion(x.x, w.pitch if pitch is None else pitch, p.fb, p.ib, w.wb)
+        es.ensure_kinematics(x.x, w.pitch if pitch is None else pitch, p.fb, p.ib, w.wb)
+        es.fill_meshes(p.fb, p.ib, w.wb)     # (not es.motion: one kernel less to compile, issue 19)
         w.mesh["generator_speed"][0] = p.gear_ratio * x.x[self.n_dof + ek.I_GEAZ]
         return w.mesh
 
@@ -216,8 +217,9 @@ class ElasticTurbine(StructuralModule):
 
     def mass_and_forces(self, t, u, p, x, w):
         self._sync_loads(u, w)
-        es.dynamics(x.x, u["blade_pitch"], p.fb, p.ib, w.wb, u["generator_torque"], u["hss_brake_torque"],
-                    u["yaw_moment"], u["rotor_locked"])
+        es.ensure_kinematics(x.x, u["blade_pitch"], p.fb, p.ib, w.wb)
+        es.forces(x.x, p.fb, p.ib, w.wb, u["generator_torque"], u["hss_brake_torque"], u["yaw_moment"],
+                  u["rotor_locked"])
         return w.M, w.f
 
     def load_port_jacobian(self, port, p, x, w):
@@ -258,8 +260,8 @@ class ElasticTurbine(StructuralModule):
     def record(self, t, u, y, p, x, w, out):
         self._sync_loads(u, w)
         pitch = u.get("blade_pitch")
-        er.record_channels(x.x, w.pitch if pitch is None else pitch, p.fb, p.ib, w.wb, p.gages, p.shaft_gage,
-                           w.rec_scratch, out)
+        es.ensure_kinematics(x.x, w.pitch if pitch is None else pitch, p.fb, p.ib, w.wb)
+        er.fill_channels(x.x, p.fb, p.ib, w.wb, p.gages, p.shaft_gage, w.rec_scratch, out)
 
     def summary(self, p, x, w):
         return {"structure": p.summary}
