@@ -5,7 +5,7 @@ Reports the wall time of the time loop (writing the .out file, as the README run
 and simulated time / wall time after a JIT warm-up (a short run of
 the same deck: numba kernels are cached on disk, the hull coefficients and the wind box in their caches),
 and with ``--profile`` the top functions of a cProfile of a shorter run (where the step time goes).
-Threads pinned to one.  Aim (issue 7): >= 10x real time on the 2-core reference machine.
+Threads pinned to one.  Aim (issue 19): >= 25x real time on the 2-core reference machine (issue 7: 10x).
 
     python benchmarks/bench_flagship.py [--tmax 600] [--dt 0.02] [--profile 30]
 """
@@ -40,12 +40,15 @@ def main() -> None:
     run(DECK, t_max=2.0, overrides=over)                 # warm-up: JIT/cache load, hull and wind caches
     print(f"warm-up (init + 2 s): {time.perf_counter() - t0:.1f} s wall")
     with tempfile.TemporaryDirectory() as outdir:     # the .out is written, as the README run does
+        cpu0 = time.process_time()
         r = run(DECK, outdir=outdir, t_max=a.tmax, overrides=over)
+        cpu = time.process_time() - cpu0              # whole run(): init + time loop + files
     wall = r.summary["wall_time_s"]
     steps = round(a.tmax / r.summary["dt_s"])
     st = r.summary.get("integrator_stats", {})
     print(f"flagship {a.tmax:g} s simulated (dt {a.dt or 'deck'}): time loop {wall:.1f} s wall, "
-          f"{a.tmax / wall:.2f}x real time (target >= 10x); diverged: {r.diverged}")
+          f"{a.tmax / wall:.2f}x real time (target >= 25x); process CPU of the whole run() {cpu:.1f} s; "
+          f"load {os.getloadavg()[0]:.2f}; diverged: {r.diverged}")
     partial = r.summary.get("rhs_partial_evaluations", 0)
     print(f"rhs evaluations per step {r.summary['rhs_evaluations'] / steps:.2f}"
           f" (of which partial re-solves after a controller sample {partial / steps:.2f})"

@@ -5,7 +5,12 @@
   random states with large platform rotations, elastic deflections, speeds and pitch;
 * the module's fused evaluation (calc_output / mass_and_forces on the packed buffers) equals the
   same evaluation made with the unfused kernel sequence, including the motion meshes;
-* LoadMesh inputs that are not the module's own packed arrays are used (copied)."""
+* LoadMesh inputs that are not the module's own packed arrays are used (copied);
+* the turbine calls ensure_kinematics and then fill_meshes / forces / fill_channels (one kernel
+  compile of the kinematics instead of four, issue 19); the one-call kernels elastic_step.motion /
+  dynamics and elastic_record.record_channels (kinematics inside) stay for other callers: both
+  paths give the same bits, at random states whose kinematics the wrappers compute themselves (the
+  cached state is moved away before each wrapper call)."""
 
 from pathlib import Path
 
@@ -122,3 +127,47 @@ def test_fused_meshes_equal_unfused_kernels(structure):
         ed.fill_frame_node(fr, ip, O, R, W, Jw, WB, P_pos, P_vel, P_acc, vd, *ref)
         for a, b in zip(got[name], ref):
             np.testing.assert_array_equal(a, b)
+
+
+def test_split_kernel_calls_equal_one_call_kernels(structure):
+    from openfloat.modules.structure import elastic_record as er
+    from openfloat.modules.structure import elastic_step as es
+
+    st = structure
+    m, p, w = st.module, st.p, st.w
+    n = m.n_dof
+    rng = np.random.default_rng(11)
+    u = dict(st.u)
+    for name in ("tower_loads", "blade_loads"):
+        u[name].force[:] = rng.normal(size=u[name].force.shape) * 1e4
+        u[name].moment[:] = rng.normal(size=u[name].moment.shape) * 1e4
+    out_split = np.zeros(len(m.channels(p)))
+    out_one = np.zeros_like(out_split)
+    far = np.full(2 * n, 1e3)          # a state whose kinematics are cached instead of x's
+    for _ in range(3):
+        x = np.concatenate([rng.normal(size=n) * 0.2, rng.normal(size=n) * 0.5])
+        x[3:6] = rng.uniform(-0.5, 0.5, 3)
+        u["blade_pitch"] = rng.uniform(-0.3, 0.3, p.n_blades)
+        w.vdot[:] = rng.normal(size=n)
+        st.x.x = x
+        mesh = m.calc_output(0.0, u, p, st.x, w)          # split: ensure_kinematics + fill_meshes
+        split = [a.copy() for mm in mesh.values() if hasattr(mm, "position")
+                 for a in (mm.position, mm.orientation, mm.velocity, mm.angular_velocity, mm.acceleration)]
+        M, f = (a.copy() for a in m.mass_and_forces(0.0, u, p, st.x, w))   # ensure + forces
+        m.record(0.0, u, None, p, st.x, w, out_split)                      # ensure + fill_channels
+        es.ensure_kinematics(far, u["blade_pitch"], p.fb, p.ib, w.wb)
+        es.motion(x, u["blade_pitch"], p.fb, p.ib, w.wb)
+        one = [a.copy() for mm in mesh.values() if hasattr(mm, "position")
+               for a in (mm.position, mm.orientation, mm.velocity, mm.angular_velocity, mm.acceleration)]
+        es.ensure_kinematics(far, u["blade_pitch"], p.fb, p.ib, w.wb)
+        es.dynamics(x, u["blade_pitch"], p.fb, p.ib, w.wb, u["generator_torque"], u["hss_brake_torque"],
+                    u["yaw_moment"], u["rotor_locked"])
+        es.ensure_kinematics(far, u["blade_pitch"], p.fb, p.ib, w.wb)
+        er.record_channels(x, u["blade_pitch"], p.fb, p.ib, w.wb, p.gages, p.shaft_gage, w.rec_scratch, out_one)
+        assert len(split) >= 20
+        for a, b in zip(split, one):
+            np.testing.assert_array_equal(a, b)
+        np.testing.assert_array_equal(M, w.M)
+        np.testing.assert_array_equal(f, w.f)
+        np.testing.assert_array_equal(out_split, out_one)
+        assert np.all(np.isfinite(out_one)) and np.any(out_one != 0.0)
