@@ -510,7 +510,7 @@ class AeroModule(Module):
                        ws.phi_guess, xd.vind, *outs)
         bload, tload = w.blade_loads, w.tower_loads
         wt = u.get("wind_tower") if p.tower_drag else tower.velocity
-        rotor_loads(ws.force, ws.dr, ws.pos, w.line, w.jmap, w.wmap, bl.position, tower.position, tower.velocity,
+        rotor_loads(ws.force, ws.pos, w.line, w.jmap, w.wmap, bl.position, tower.position, tower.velocity,
                     tower.orientation, wt, w.tower_nodes, p.rho, p.tower_drag, bload.position, bload.force,
                     bload.moment, tload.position, tload.force)
         w.omega = omega

@@ -161,7 +161,7 @@ def rotor_inflow(s_pos, s_vel, s_omega, s_ori, s_wind, jmap, wmap, blade_geo, pi
 
 
 @numba.njit(cache=True, _nrt=False)
-def rotor_loads(force, dr, pos, line, jmap, wmap, s_pos, t_pos, t_vel, t_ori, t_wind, tower_nodes, rho,
+def rotor_loads(force, pos, line, jmap, wmap, s_pos, t_pos, t_vel, t_ori, t_wind, tower_nodes, rho,
                 tower_drag, out_bpos, out_bf, out_bm, out_tpos, out_tf):
     """Blade node loads onto the structural blade nodes and the tower drag onto the tower nodes.
 
@@ -176,8 +176,7 @@ def rotor_loads(force, dr, pos, line, jmap, wmap, s_pos, t_pos, t_vel, t_ori, t_
     Where an aerodynamic node lies along the stations comes from the motion map (jmap, wmap; reference
     configuration). Force and moment about any point are the exact integral of the line load
     (docs/theory/blade_load_transfer.md). out_bf, out_bm (ns, 3), zero at the tip points;
-    out_bpos = s_pos. dr is not read (the parameter stays for the recorded kernel signatures,
-    glue/kernel_signatures.json). Tower (tower_drag):
+    out_bpos = s_pos. Tower (tower_drag):
     out_tf[k] = weight_k rho/2 Cd D |V_n| V_n, V = t_wind - t_vel normal to the node axis (column 2
     of t_ori); out_tpos = t_pos. out_tf is left as it is without tower drag.
     """

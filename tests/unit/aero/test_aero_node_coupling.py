@@ -74,14 +74,13 @@ def test_rotor_loads_conserve_force_and_moment_and_tower_drag():
     line = _lerp(d, d["s_pos"])
     pos = line + rng.standard_normal((NB, NN, 3)) * 0.2
     force = rng.standard_normal((NB, NN, 6)) * 1e3
-    dr = np.full((NB, NN), np.nan)                     # not read (the lengths are those of line)
     t_pos, t_vel = rng.standard_normal((NT, 3)), rng.standard_normal((NT, 3))
     t_ori = np.linalg.qr(rng.standard_normal((NT, 3, 3)))[0]
     t_wind = rng.standard_normal((NT, 3)) + [10.0, 0.0, 0.0]
     tnodes = np.abs(rng.standard_normal((3, NT))) + 0.1
     bpos, bf, bm = np.zeros((NB * NS, 3)), np.zeros((NB * NS, 3)), np.zeros((NB * NS, 3))
     tpos, tf = np.zeros((NT, 3)), np.full((NT, 3), 7.0)
-    rotor_loads(force, dr, pos, line, d["jmap"], d["wmap"], d["s_pos"], t_pos, t_vel, t_ori, t_wind, tnodes, 1.225,
+    rotor_loads(force, pos, line, d["jmap"], d["wmap"], d["s_pos"], t_pos, t_vel, t_ori, t_wind, tnodes, 1.225,
                 False, bpos, bf, bm, tpos, tf)
     assert np.array_equal(bpos, d["s_pos"]) and np.array_equal(tpos, t_pos)
     assert np.all(tf == 7.0)                             # no tower drag: left as it is
@@ -95,7 +94,7 @@ def test_rotor_loads_conserve_force_and_moment_and_tower_drag():
     np.testing.assert_allclose(bf.sum(axis=0), ref_f, rtol=1e-12, atol=1e-8)
     np.testing.assert_allclose((bm + np.cross(bpos, bf)).sum(axis=0), ref_m, rtol=1e-10, atol=1e-6)
     assert np.all(bf[NS - 1::NS] == 0.0) and np.all(bm[NS - 1::NS] == 0.0)   # the tip points (last of a blade)
-    rotor_loads(force, dr, pos, line, d["jmap"], d["wmap"], d["s_pos"], t_pos, t_vel, t_ori, t_wind, tnodes, 1.225,
+    rotor_loads(force, pos, line, d["jmap"], d["wmap"], d["s_pos"], t_pos, t_vel, t_ori, t_wind, tnodes, 1.225,
                 True, bpos, bf, bm, tpos, tf)
     fpl = np.zeros((NT, 3))
     tower_drag_loads(t_wind - t_vel, np.ascontiguousarray(t_ori[:, :, 2]), tnodes[0], tnodes[1], 1.225, fpl)
@@ -129,7 +128,7 @@ def test_blade_root_force_and_flap_moment_of_a_linear_line_load_are_exact():
     dr[0, 1:] += 0.5 * L
     bpos, bf, bm = np.zeros((ns, 3)), np.zeros((ns, 3)), np.zeros((ns, 3))
     z3 = np.zeros((1, 3))
-    rotor_loads(force, dr, pos, line, jmap, wmap, s_pos, z3, z3, np.eye(3)[None], z3, np.ones((3, 1)), 1.225,
+    rotor_loads(force, pos, line, jmap, wmap, s_pos, z3, z3, np.eye(3)[None], z3, np.ones((3, 1)), 1.225,
                 False, bpos, bf, bm, np.zeros((1, 3)), np.zeros((1, 3)))
     F_exact = a * (tip - r_root) + b * (tip ** 2 - r_root ** 2) / 2
     u = lambda x: a * (x ** 2 / 2 - r_root * x) + b * (x ** 3 / 3 - r_root * x ** 2 / 2)
