@@ -64,16 +64,22 @@ def _direct(p, w, x, loads):
     return M, f
 
 
-def test_composite_mass_matrix_equals_direct_sum(structure):
-    st = structure
-    m, p, w = st.module, st.p, st.w
-    n = m.n_dof
-    rng = np.random.default_rng(7)
+def _inputs_with_random_loads(st, rng):
+    """The structure's inputs with random tower and blade loads (LoadMesh objects of their own)."""
     u = dict(st.u)
     for name in ("tower_loads", "blade_loads"):
         lm = u[name]
         u[name] = LoadMesh(lm.position.copy(), rng.normal(size=lm.force.shape) * 1e4,
                            rng.normal(size=lm.moment.shape) * 1e4)
+    return u
+
+
+def test_composite_mass_matrix_equals_direct_sum(structure):
+    st = structure
+    m, p, w = st.module, st.p, st.w
+    n = m.n_dof
+    rng = np.random.default_rng(7)
+    u = _inputs_with_random_loads(st, rng)
     for _ in range(5):
         st.x.x = _random_state(rng, n)
         u["blade_pitch"] = rng.uniform(-0.3, 0.3, p.n_blades)
@@ -137,10 +143,7 @@ def test_split_kernel_calls_equal_one_call_kernels(structure):
     m, p, w = st.module, st.p, st.w
     n = m.n_dof
     rng = np.random.default_rng(11)
-    u = dict(st.u)
-    for name in ("tower_loads", "blade_loads"):
-        u[name].force[:] = rng.normal(size=u[name].force.shape) * 1e4
-        u[name].moment[:] = rng.normal(size=u[name].moment.shape) * 1e4
+    u = _inputs_with_random_loads(st, rng)
     out_split = np.zeros(len(m.channels(p)))
     out_one = np.zeros_like(out_split)
     far = np.full(2 * n, 1e3)          # a state whose kinematics are cached instead of x's
