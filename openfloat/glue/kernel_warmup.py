@@ -33,7 +33,7 @@ by the run as before, an entry that no longer resolves (renamed kernel, changed 
 skipped or compiles a signature nobody uses. Decks whose module set is not in the list get no helper.
 
 Regenerate the list after changing kernels or their argument types (each deck runs to its first
-second in a fresh numba cache, ~5 min for the flagship)::
+second in a fresh numba cache, ~100 s for the flagship)::
 
     python -m openfloat.glue.kernel_warmup --record examples/nrel5mw_tlp.yaml [more decks]
 """
@@ -186,7 +186,8 @@ class Helper:
     def compile_rest(self, sim=None) -> int:
         """The run's share (after its module init): compile the list's kernels from its end, skipping the
         one the helper is compiling; kernels the helper has saved are loaded. Returns the count compiled.
-        Does nothing for a list without phases (the helper then works from the end itself)."""
+        Does nothing for a list without phases (the helper then works from the end itself). ``sim`` is
+        not read: it is the argument of the ``simulation.run(on_init=...)`` hook this is passed as."""
         if not _has_phases(self.entries) or self.proc.poll() is not None:
             return 0
         return compile_kernels(self.entries, reverse=True, skip_status=self.status / "helper")
@@ -205,7 +206,8 @@ def start_helper(deck, *, min_cores: int = 2) -> Helper | None:
     if cores < min_cores:
         return None
     key = deck_key(deck)
-    todo = missing_kernels(kernel_list(key))
+    entries = kernel_list(key)
+    todo = missing_kernels(entries)
     if not todo:
         return None
     status = Path(tempfile.mkdtemp(prefix="openfloat_compile_"))
@@ -213,7 +215,7 @@ def start_helper(deck, *, min_cores: int = 2) -> Helper | None:
     proc = subprocess.Popen([sys.executable, "-m", "openfloat.glue.kernel_warmup", "--compile", key, str(status)],
                             stdin=subprocess.DEVNULL, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                             env=dict(os.environ, PYTHONPATH=os.pathsep.join(p for p in sys.path if p)))
-    helper = Helper(proc, status, [], own, kernel_list(key))
+    helper = Helper(proc, status, [], own, entries)
     for e in todo:
         disp, _sig = _resolve(e)
         if not isinstance(disp._cache, _WaitForHelper):

@@ -226,8 +226,8 @@ def fill_meshes(fb, ib, wb):
 
 @numba.njit(cache=True, _nrt=False)
 def motion(x, pitch, fb, ib, wb):
-    """Kinematics (if the state or pitch changed) and the motion meshes. (the turbine calls the two
-    kernels itself, see below)."""
+    """Kinematics (if the state or pitch changed) and the motion meshes (ElasticTurbine calls the two
+    kernels itself: module docstring)."""
     ensure_kinematics(x, pitch, fb, ib, wb)
     fill_meshes(fb, ib, wb)
 
